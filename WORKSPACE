@@ -1,0 +1,28 @@
+workspace(name = "kinoplan")
+
+# Fully offline: Bazel 4.2.3 from Debian, system libraries from Debian, and
+# in-tree stand-ins for the repositories Bazel would otherwise download.
+# See third_party/README.md.
+
+local_repository(
+    name = "rules_cc",
+    path = "third_party/bazel/rules_cc",
+)
+
+local_repository(
+    name = "rules_java",
+    path = "third_party/bazel/rules_java",
+)
+
+local_repository(
+    name = "remote_coverage_tools",
+    path = "third_party/bazel/remote_coverage_tools",
+)
+
+# Eigen is header-only; its headers live in /usr/include/eigen3 and are
+# included as <Eigen/Dense>.
+new_local_repository(
+    name = "eigen",
+    build_file = "//third_party:eigen.BUILD",
+    path = "/usr/include/eigen3",
+)

@@ -1,0 +1,98 @@
+# dynamics/: continuous-time systems, integration and trajectories.
+package(default_visibility = ["//visibility:public"])
+
+cc_library(
+    name = "types",
+    hdrs = ["types.h"],
+    deps = ["//third_party:eigen"],
+)
+
+cc_library(
+    name = "system",
+    srcs = ["system.cc"],
+    hdrs = ["system.h"],
+    deps = [
+        ":types",
+        "//base:check",
+        "//third_party:eigen",
+    ],
+)
+
+cc_library(
+    name = "double_integrator",
+    hdrs = ["double_integrator.h"],
+    deps = [":system"],
+)
+
+cc_library(
+    name = "kinematic_car",
+    srcs = ["kinematic_car.cc"],
+    hdrs = ["kinematic_car.h"],
+    deps = [":system"],
+)
+
+cc_library(
+    name = "running_cost",
+    srcs = ["running_cost.cc"],
+    hdrs = ["running_cost.h"],
+    deps = [
+        ":types",
+        "//third_party:absl_status",
+        "//third_party:absl_strings",
+    ],
+)
+
+cc_library(
+    name = "integrator",
+    srcs = ["integrator.cc"],
+    hdrs = ["integrator.h"],
+    deps = [":system"],
+)
+
+cc_library(
+    name = "trajectory",
+    srcs = ["trajectory.cc"],
+    hdrs = ["trajectory.h"],
+    deps = [
+        ":integrator",
+        ":running_cost",
+        ":system",
+        "//third_party:absl_status",
+        "//third_party:absl_strings",
+    ],
+)
+
+# Everything in dynamics/, for callers that want one dependency.
+cc_library(
+    name = "dynamics",
+    deps = [
+        ":double_integrator",
+        ":integrator",
+        ":kinematic_car",
+        ":running_cost",
+        ":system",
+        ":trajectory",
+    ],
+)
+
+cc_test(
+    name = "system_test",
+    srcs = ["system_test.cc"],
+    deps = [
+        ":double_integrator",
+        ":integrator",
+        ":kinematic_car",
+        "//third_party:gtest_main",
+    ],
+)
+
+cc_test(
+    name = "trajectory_test",
+    srcs = ["trajectory_test.cc"],
+    deps = [
+        ":double_integrator",
+        ":kinematic_car",
+        ":trajectory",
+        "//third_party:gtest_main",
+    ],
+)

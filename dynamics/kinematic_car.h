@@ -1,0 +1,53 @@
+// The kinematic car: state [x, y, theta, v], control [omega, a].
+//
+//   dx/dt = v cos(theta),  dy/dt = v sin(theta),  dtheta/dt = omega,  dv/dt = a.
+//
+//   KinematicCar car;   // default bounds |v| <= 2, |omega| <= 2, |a| <= 2
+//   KinematicCar::State xdot = KinematicCar::F(x, u);
+//
+// theta is unbounded along a trajectory; Canonicalize() wraps it to [-pi, pi).
+#ifndef KINOPLAN_DYNAMICS_KINEMATIC_CAR_H_
+#define KINOPLAN_DYNAMICS_KINEMATIC_CAR_H_
+
+#include <cmath>
+
+#include <Eigen/Core>
+
+#include "dynamics/system.h"
+
+namespace kinoplan {
+
+// Wraps an angle to [-pi, pi).
+double WrapAngle(double angle);
+
+class KinematicCar final : public System {
+ public:
+  static constexpr int kStateDim = 4;
+  static constexpr int kControlDim = 2;
+  enum : int { kX = 0, kY = 1, kTheta = 2, kV = 3 };
+  enum : int { kOmega = 0, kAccel = 1 };
+  using State = Eigen::Matrix<double, 4, 1>;
+  using Control = Eigen::Matrix<double, 2, 1>;
+
+  // |v| <= 2, |omega| <= 2, |a| <= 2: the ranges of the paper's data set.
+  static Bounds DefaultBounds();
+
+  explicit KinematicCar(Bounds bounds = DefaultBounds());
+
+  static State F(const State& x, const Control& u) {
+    State xdot;
+    xdot << x[kV] * std::cos(x[kTheta]), x[kV] * std::sin(x[kTheta]), u[kOmega], u[kAccel];
+    return xdot;
+  }
+
+ private:
+  void DoDerivative(const StateVector& x, const ControlVector& u,
+                    StateVector* xdot) const override;
+  void DoJacobians(const StateVector& x, const ControlVector& u, StateJacobian* A,
+                   ControlJacobian* B) const override;
+  void DoCanonicalize(StateVector* x) const override;
+};
+
+}  // namespace kinoplan
+
+#endif  // KINOPLAN_DYNAMICS_KINEMATIC_CAR_H_
