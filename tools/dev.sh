@@ -3,7 +3,7 @@
 #
 #   tools/dev.sh setup   install the Debian packages the build needs (idempotent)
 #   tools/dev.sh demo    setup, then plan the car through a shipped scenario
-#   tools/dev.sh test    setup, then bazel test //...
+#   tools/dev.sh test    setup, then bazel test //... and build examples/consumer
 #   tools/dev.sh bench   setup, then run every benchmark binary (-c opt, -march=native)
 #
 # Extra arguments after the command are passed to bazel (test, bench) or to
@@ -67,6 +67,10 @@ case "$cmd" in
   test)
     setup
     bazel test //... "$@"
+    # Another Bazel workspace that depends on @kinoplan's libraries (README).
+    echo "dev.sh: building examples/consumer against @kinoplan" >&2
+    (cd examples/consumer && bazel run //:drive 2>/dev/null) | grep -q "after one circle"
+    echo "dev.sh: examples/consumer OK" >&2
     ;;
   bench)
     setup

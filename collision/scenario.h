@@ -1,0 +1,104 @@
+// Scenario files (`kinoplan.scenario/1`, see data/scenarios/FORMAT.md): one
+// planning problem — a system, a 2-D workspace with obstacles, a start state,
+// a goal and the running cost.
+//
+//   absl::StatusOr<kinoplan::Scenario> s =
+//       kinoplan::LoadScenario("data/scenarios/di_forest.json");
+//   if (!s.ok()) { std::cerr << s.status().message() << "\n"; return 2; }
+//   kinoplan::CollisionChecker checker(*s);       // collision/collision_checker.h
+//   std::string text = kinoplan::ScenarioToJson(*s);  // parses back to *s
+//
+// The loader is strict: the format is a contract between every tool. A file
+// is rejected (absl::InvalidArgumentError; NotFound when it cannot be read)
+// with the message "<file>: <field path>: <reason>", e.g.
+//   "car.json: obstacles[3].circle.radius: must be >= 0, got -1"
+// for: malformed JSON (with line and column; this includes the non-JSON
+// tokens NaN / Infinity and numbers that overflow a double, such as 1e400),
+// a `format` other than "kinoplan.scenario/1", a missing or unknown field (at
+// every level), a wrong JSON type, a vector of the wrong length, an unknown
+// system, a negative robot radius or circle radius, a box with min > max, a
+// workspace with min >= max, a start or goal position that is not a free
+// point (outside the open workspace, or in an obstacle inflated by
+// robot_radius, touching included), a non-positive goal tolerance, a
+// goal.state whose position is farther than `tolerance` from goal.position,
+// a negative time weight, a non-positive control weight, and limits with
+// lo > hi, the wrong number of pairs, or a start / goal velocity outside
+// them.
+//
+// Both known systems have 4 states and 2 controls, and their position (the
+// partial state) is state[0..1]: double_integrator_2d [px, py, vx, vy] with
+// control [ax, ay]; kinematic_car [x, y, theta, v] with control [omega, a].
+#ifndef KINOPLAN_COLLISION_SCENARIO_H_
+#define KINOPLAN_COLLISION_SCENARIO_H_
+
+#include <array>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "Eigen/Core"
+#include "absl/status/statusor.h"
+#include "absl/strings/string_view.h"
+
+namespace kinoplan {
+
+// A closed disc.
+struct Circle {
+  Eigen::Vector2d center = Eigen::Vector2d::Zero();  // metres
+  double radius = 0.0;                                // >= 0, metres
+};
+
+// A closed axis-aligned rectangle [min, max] (min <= max componentwise).
+struct Box {
+  Eigen::Vector2d min = Eigen::Vector2d::Zero();
+  Eigen::Vector2d max = Eigen::Vector2d::Zero();
+};
+
+// One obstacle as written in the file (not inflated by the robot radius).
+struct Obstacle {
+  std::variant<Circle, Box> shape;
+};
+
+struct Scenario {
+  std::string path;    // file it was read from ("" when parsed from a string)
+  std::string name;    // `name`
+  std::string system;  // "double_integrator_2d" | "kinematic_car"
+  Eigen::Vector2d workspace_min = Eigen::Vector2d::Zero();  // `workspace.min`
+  Eigen::Vector2d workspace_max = Eigen::Vector2d::Zero();  // `workspace.max`, > min
+  double robot_radius = 0.0;        // `robot_radius`, >= 0; obstacles are inflated by it
+  std::vector<Obstacle> obstacles;  // `obstacles`, file order is kept
+  Eigen::VectorXd start;            // `start`: full start state (4 for both systems)
+  Eigen::Vector2d goal_position = Eigen::Vector2d::Zero();  // `goal.position`
+  double goal_tolerance = 0.0;                              // `goal.tolerance`, > 0
+  std::optional<Eigen::VectorXd> goal_state;  // `goal.state`: full goal state when given
+  double time_weight = 1.0;                   // `cost.time_weight`, >= 0
+  Eigen::VectorXd control_weight;             // `cost.control_weight`, each > 0
+  std::optional<std::array<double, 2>> velocity_limits;  // `limits.velocity` [lo, hi]
+  std::vector<std::array<double, 2>> control_limits;     // `limits.control`, empty if absent
+};
+
+// Reads and validates a scenario file; Scenario::path is set to `path`.
+absl::StatusOr<Scenario> LoadScenario(const std::string& path);
+
+// Validates `json_text`; `source_name` starts every error message (a file
+// name, or e.g. "<string>"). Scenario::path is left empty.
+absl::StatusOr<Scenario> ParseScenario(absl::string_view json_text,
+                                       absl::string_view source_name);
+
+// The scenario as `kinoplan.scenario/1` JSON (2-space indent, numbers written
+// to round-trip exactly): ParseScenario(ScenarioToJson(s)) reproduces every
+// field of a valid `s` except `path`. Optional fields absent in `s` are
+// omitted; robot_radius is always written.
+std::string ScenarioToJson(const Scenario& s);
+
+// Number of state components of a system named in a scenario file: 4 for
+// "double_integrator_2d" and "kinematic_car", -1 for an unknown name.
+int StateDimOf(absl::string_view system);
+
+// Number of control components: 2 for both known systems, -1 for unknown.
+int ControlDimOf(absl::string_view system);
+
+}  // namespace kinoplan
+
+#endif  // KINOPLAN_COLLISION_SCENARIO_H_
