@@ -17,10 +17,14 @@
 // a `format` other than "kinoplan.scenario/1", a missing or unknown field (at
 // every level), a wrong JSON type, a vector of the wrong length, an unknown
 // system, a negative robot radius or circle radius, a box with min > max, a
-// workspace with min >= max, a start or goal position that is not a free
-// point (outside the open workspace, or in an obstacle inflated by
-// robot_radius, touching included), a non-positive goal tolerance, a
-// goal.state whose position is farther than `tolerance` from goal.position,
+// workspace with min >= max, a start position that is not a free point
+// (outside the open workspace, or in an obstacle inflated by robot_radius,
+// touching included), a goal.position outside the open workspace, a goal
+// inside an obstacle (the whole goal region — the closed disc of radius
+// goal.tolerance around goal.position — inside one inflated obstacle; the
+// goal position itself MAY be in collision: the shipped di_walls goal is),
+// a non-positive goal tolerance, a goal.state whose position is farther
+// than `tolerance` from goal.position or not a free point,
 // a negative time weight, a non-positive control weight, and limits with
 // lo > hi, the wrong number of pairs, or a start / goal velocity outside
 // them.

@@ -1,0 +1,38 @@
+# collision/: scenario files, obstacles and collision queries.
+# Depends on nothing of ours except //base.
+package(default_visibility = ["//visibility:public"])
+
+# Exact 2-D primitives (segment vs disc / box / rounded box, signed distances).
+cc_library(
+    name = "geometry",
+    hdrs = ["geometry.h"],
+    deps = ["//third_party:eigen"],
+)
+
+# The kinoplan.scenario/1 loader (data/scenarios/FORMAT.md).
+cc_library(
+    name = "scenario",
+    srcs = ["scenario.cc"],
+    hdrs = ["scenario.h"],
+    deps = [
+        ":geometry",
+        "//base:atomic_file",
+        "//third_party:absl_status",
+        "//third_party:absl_strings",
+        "//third_party:eigen",
+        "//third_party:json",
+    ],
+)
+
+cc_test(
+    name = "scenario_test",
+    size = "small",
+    srcs = ["scenario_test.cc"],
+    data = ["//data:scenarios"],
+    deps = [
+        ":scenario",
+        "//base:atomic_file",
+        "//third_party:gtest_main",
+        "//third_party:json",
+    ],
+)
