@@ -23,3 +23,69 @@ cc_test(
         "//third_party:gtest_main",
     ],
 )
+
+# --- mlp, mlp_io, trainer (owner: learning): the networks of the learned steering.
+cc_library(
+    name = "mlp",
+    srcs = ["mlp.cc"],
+    hdrs = ["mlp.h"],
+    deps = [
+        "//base:check",
+        "//third_party:absl_status",
+        "//third_party:absl_strings",
+        "//third_party:eigen",
+    ],
+)
+
+cc_library(
+    name = "mlp_io",
+    srcs = ["mlp_io.cc"],
+    hdrs = ["mlp_io.h"],
+    deps = [
+        ":mlp",
+        "//base:atomic_file",
+        "//third_party:absl_status",
+        "//third_party:absl_strings",
+    ],
+)
+
+cc_library(
+    name = "trainer",
+    srcs = ["trainer.cc"],
+    hdrs = ["trainer.h"],
+    deps = [
+        ":mlp",
+        "//base:check",
+        "//third_party:absl_status",
+        "//third_party:absl_strings",
+        "//third_party:eigen",
+    ],
+)
+
+cc_test(
+    name = "mlp_test",
+    srcs = ["mlp_test.cc"],
+    deps = [
+        ":mlp",
+        "//third_party:gtest_main",
+    ],
+)
+
+cc_test(
+    name = "mlp_io_test",
+    srcs = ["mlp_io_test.cc"],
+    deps = [
+        ":mlp_io",
+        "//base:atomic_file",
+        "//third_party:gtest_main",
+    ],
+)
+
+cc_test(
+    name = "trainer_test",
+    srcs = ["trainer_test.cc"],
+    deps = [
+        ":trainer",
+        "//third_party:gtest_main",
+    ],
+)
