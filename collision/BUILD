@@ -36,3 +36,29 @@ cc_test(
         "//third_party:json",
     ],
 )
+
+# Point / segment / path queries and clearance against inflated obstacles.
+cc_library(
+    name = "collision_checker",
+    srcs = ["collision_checker.cc"],
+    hdrs = ["collision_checker.h"],
+    deps = [
+        ":geometry",
+        ":scenario",
+        "//base:check",
+        "//third_party:eigen",
+    ],
+)
+
+cc_test(
+    name = "collision_checker_test",
+    size = "small",
+    srcs = ["collision_checker_test.cc"],
+    data = ["//data:scenarios"],
+    deps = [
+        ":collision_checker",
+        ":geometry",
+        ":scenario",
+        "//third_party:gtest_main",
+    ],
+)

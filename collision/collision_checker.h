@@ -1,0 +1,101 @@
+// Collision queries against a scenario's obstacles and workspace bounds.
+//
+//   absl::StatusOr<Scenario> s = LoadScenario("data/scenarios/di_forest.json");
+//   CollisionChecker checker(*s);                 // or CollisionChecker(*s, /*margin=*/0.05)
+//   checker.PointFree({1, 1});                    // true
+//   checker.SegmentFree({1, 1}, {6, 6});          // false: crosses the circle at (4, 4)
+//   checker.PathFree(positions);                  // each consecutive pair as a segment
+//   double d = checker.Clearance({1, 1});         // signed distance, > 0 when free
+//
+// The robot is a disc of radius robot_radius, its centre is the position
+// (state[0..1] of both systems). Obstacles are inflated by
+// inflation = robot_radius + margin: a circle (c, r) becomes the closed disc
+// (c, r + inflation); a box [lo, hi] becomes the closed rounded box
+// {p : dist(p, [lo, hi]) <= inflation} (the Minkowski sum, NOT the box grown
+// by `inflation` — its corners are arcs). The workspace [min, max] bounds the
+// centre and is not shrunk.
+//
+// A point is FREE when it lies strictly inside the workspace and strictly
+// outside every inflated obstacle: touching an obstacle or the workspace
+// boundary is a collision. Non-finite points are never free. A segment
+// {a + t (b - a) : t in [0, 1]} is free when all its points are; this is
+// decided exactly (closest-point distances and slab clipping, no sampling,
+// see collision/geometry.h), up to floating-point rounding within a few ulps
+// of a boundary. Overlapping obstacles are fine.
+//
+// Cost: every segment query does one axis-aligned bounding-box reject test
+// per obstacle (the boxes of the inflated obstacles are precomputed) and the
+// exact test only for obstacles whose box overlaps the segment's; queries do
+// not allocate and the checker is immutable after construction, so it can be
+// shared between threads.
+#ifndef KINOPLAN_COLLISION_COLLISION_CHECKER_H_
+#define KINOPLAN_COLLISION_COLLISION_CHECKER_H_
+
+#include <vector>
+
+#include "Eigen/Core"
+#include "absl/types/span.h"
+#include "collision/scenario.h"
+
+namespace kinoplan {
+
+class CollisionChecker {
+ public:
+  // `scenario` must be valid (as LoadScenario returns it); `margin` >= 0 and
+  // finite inflates every obstacle further (planners may use a small one);
+  // both are checked with KINOPLAN_CHECK. The checker copies what it needs.
+  explicit CollisionChecker(const Scenario& scenario, double margin = 0.0);
+
+  // True when `p` is free (see above).
+  bool PointFree(const Eigen::Vector2d& p) const;
+
+  // True when every point of the closed segment [a, b] is free (a == b is
+  // the point a). Exact geometry.
+  bool SegmentFree(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
+
+  // A polyline: true when each consecutive pair is a free segment. A single
+  // point is PointFree; an empty path is free (there is nothing to check).
+  bool PathFree(absl::Span<const Eigen::Vector2d> points) const;
+
+  // Signed distance from `p` to the nearest inflated obstacle or workspace
+  // boundary: > 0 when free (then it is the exact Euclidean distance to the
+  // nearest forbidden point), <= 0 in collision. Inside, it is the minimum
+  // of the per-obstacle signed distances and of the distances to the
+  // workspace sides (negative outside the workspace), which is >= the true
+  // signed distance to a union of overlapping obstacles. 1-Lipschitz.
+  // PointFree(p) == (Clearance(p) > 0) except within rounding of a boundary.
+  double Clearance(const Eigen::Vector2d& p) const;
+
+  const Eigen::Vector2d& workspace_min() const { return workspace_min_; }
+  const Eigen::Vector2d& workspace_max() const { return workspace_max_; }
+  // robot_radius + margin: how far every obstacle is inflated.
+  double inflation() const { return inflation_; }
+  int num_obstacles() const { return static_cast<int>(discs_.size() + boxes_.size()); }
+
+ private:
+  // Axis-aligned bounding box of an inflated obstacle.
+  struct Aabb {
+    double min_x, min_y, max_x, max_y;
+  };
+  struct Disc {
+    Eigen::Vector2d center;
+    double radius;          // inflated
+    double radius_squared;  // inflated, squared
+  };
+  struct RoundedBox {
+    Eigen::Vector2d lo, hi;  // the box as written; rounded by inflation_
+  };
+
+  Eigen::Vector2d workspace_min_, workspace_max_;
+  double inflation_;
+  // Circles and boxes in separate arrays (each in file order), with the
+  // bounding boxes alongside: disc_aabbs_[i] bounds discs_[i].
+  std::vector<Disc> discs_;
+  std::vector<Aabb> disc_aabbs_;
+  std::vector<RoundedBox> boxes_;
+  std::vector<Aabb> box_aabbs_;
+};
+
+}  // namespace kinoplan
+
+#endif  // KINOPLAN_COLLISION_COLLISION_CHECKER_H_
