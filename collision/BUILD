@@ -62,3 +62,27 @@ cc_test(
         "//third_party:gtest_main",
     ],
 )
+
+# bazel run --config=bench //collision:collision_benchmark
+cc_binary(
+    name = "collision_benchmark",
+    srcs = ["collision_benchmark.cc"],
+    data = ["//data:scenarios"],
+    deps = [
+        ":collision_checker",
+        ":scenario",
+        "//third_party:benchmark_main",
+    ],
+)
+
+# Runs the benchmark for a moment so that it never rots.
+sh_test(
+    name = "collision_benchmark_smoke_test",
+    size = "small",
+    srcs = ["benchmark_smoke_test.sh"],
+    args = ["$(location :collision_benchmark)"],
+    data = [
+        ":collision_benchmark",
+        "//data:scenarios",
+    ],
+)

@@ -1,0 +1,132 @@
+// Cost of the CollisionChecker queries on the shipped scenarios.
+//
+//   bazel run --config=bench //collision:collision_benchmark
+//
+// Segments: 4096 precomputed random segments, start uniform in the
+// workspace, length uniform in [0.5, 2] m, direction uniform, both ends
+// inside the workspace (as a planner's edges are), cycled through. Points:
+// 4096 uniform points. The counter `free` is the fraction of free queries,
+// so a change in the mix of early-out and full tests is visible.
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "benchmark/benchmark.h"
+#include "collision/collision_checker.h"
+#include "collision/scenario.h"
+
+namespace kinoplan {
+namespace {
+
+constexpr int kCount = 4096;  // power of two: the index wraps with a mask
+
+Scenario Load(const std::string& name) {
+  const std::string path = "data/scenarios/" + name + ".json";
+  absl::StatusOr<Scenario> s = LoadScenario(path);
+  if (!s.ok()) {
+    std::cerr << s.status().message() << "\n";
+    std::exit(2);
+  }
+  return *s;
+}
+
+struct Segments {
+  std::vector<Eigen::Vector2d> a, b;
+};
+
+Segments RandomSegments(const Scenario& s, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> ux(s.workspace_min.x(), s.workspace_max.x());
+  std::uniform_real_distribution<double> uy(s.workspace_min.y(), s.workspace_max.y());
+  std::uniform_real_distribution<double> len(0.5, 2.0), angle(0, 2 * M_PI);
+  Segments out;
+  while (static_cast<int>(out.a.size()) < kCount) {
+    const Eigen::Vector2d a(ux(rng), uy(rng));
+    const double l = len(rng), th = angle(rng);
+    const Eigen::Vector2d b = a + l * Eigen::Vector2d(std::cos(th), std::sin(th));
+    if ((b.array() <= s.workspace_min.array()).any() ||
+        (b.array() >= s.workspace_max.array()).any()) {
+      continue;
+    }
+    out.a.push_back(a);
+    out.b.push_back(b);
+  }
+  return out;
+}
+
+void BM_SegmentFree(benchmark::State& state, const std::string& name, double robot_radius) {
+  Scenario s = Load(name);
+  s.robot_radius = robot_radius;
+  const CollisionChecker checker(s);
+  const Segments seg = RandomSegments(s, 42);
+  int i = 0;
+  int64_t free = 0;
+  for (auto _ : state) {
+    const bool f = checker.SegmentFree(seg.a[i], seg.b[i]);
+    benchmark::DoNotOptimize(f);
+    free += f;
+    i = (i + 1) & (kCount - 1);
+  }
+  state.counters["free"] = static_cast<double>(free) / state.iterations();
+  state.counters["obstacles"] = checker.num_obstacles();
+}
+BENCHMARK_CAPTURE(BM_SegmentFree, di_forest, std::string("di_forest"), 0.0);
+BENCHMARK_CAPTURE(BM_SegmentFree, di_forest_r0.3, std::string("di_forest"), 0.3);
+BENCHMARK_CAPTURE(BM_SegmentFree, di_walls_r0.3, std::string("di_walls"), 0.3);
+
+void BM_PointFree(benchmark::State& state) {
+  const Scenario s = Load("di_forest");
+  const CollisionChecker checker(s);
+  const Segments pts = RandomSegments(s, 7);
+  int i = 0;
+  int64_t free = 0;
+  for (auto _ : state) {
+    const bool f = checker.PointFree(pts.a[i]);
+    benchmark::DoNotOptimize(f);
+    free += f;
+    i = (i + 1) & (kCount - 1);
+  }
+  state.counters["free"] = static_cast<double>(free) / state.iterations();
+}
+BENCHMARK(BM_PointFree);
+
+void BM_Clearance(benchmark::State& state) {
+  const Scenario s = Load("di_forest");
+  const CollisionChecker checker(s);
+  const Segments pts = RandomSegments(s, 7);
+  int i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(checker.Clearance(pts.a[i]));
+    i = (i + 1) & (kCount - 1);
+  }
+}
+BENCHMARK(BM_Clearance);
+
+// A 20-vertex polyline (about a planner edge's worth of RK4 samples).
+void BM_PathFree20(benchmark::State& state) {
+  const Scenario s = Load("di_forest");
+  const CollisionChecker checker(s);
+  const Segments seg = RandomSegments(s, 9);
+  std::vector<std::vector<Eigen::Vector2d>> paths(256);
+  for (int k = 0; k < 256; ++k) {
+    for (int j = 0; j < 20; ++j) {
+      paths[k].push_back(seg.a[k] + (seg.b[k] - seg.a[k]) * (j / 19.0));
+    }
+  }
+  int i = 0;
+  int64_t free = 0;
+  for (auto _ : state) {
+    const bool f = checker.PathFree(paths[i]);
+    benchmark::DoNotOptimize(f);
+    free += f;
+    i = (i + 1) & 255;
+  }
+  state.counters["free"] = static_cast<double>(free) / state.iterations();
+}
+BENCHMARK(BM_PathFree20);
+
+}  // namespace
+}  // namespace kinoplan
