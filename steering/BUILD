@@ -13,3 +13,126 @@ cc_library(
         "//third_party:eigen",
     ],
 )
+
+# --- double integrator closed forms (disteer) ---
+# The free-final-time quartic shared by the TPBVP and PFF closed forms.
+cc_library(
+    name = "double_integrator_free_time",
+    srcs = ["double_integrator_free_time.cc"],
+    hdrs = ["double_integrator_free_time.h"],
+    deps = ["//base:check"],
+)
+
+# A linear-control double-integrator arc: u(t), x(t), sampling.
+cc_library(
+    name = "double_integrator_arc",
+    hdrs = ["double_integrator_arc.h"],
+    deps = [
+        "//base:check",
+        "//dynamics:double_integrator",
+        "//dynamics:trajectory",
+        "//third_party:eigen",
+    ],
+)
+
+# Full-state TPBVP, free final time (Webb & van den Berg closed form).
+cc_library(
+    name = "double_integrator_tpbvp",
+    hdrs = ["double_integrator_tpbvp.h"],
+    deps = [
+        ":double_integrator_arc",
+        ":double_integrator_free_time",
+        "//dynamics:double_integrator",
+        "//third_party:eigen",
+    ],
+)
+
+# Position fixed, final velocity and time free (PFF).
+cc_library(
+    name = "double_integrator_pff",
+    hdrs = ["double_integrator_pff.h"],
+    deps = [
+        ":double_integrator_arc",
+        ":double_integrator_free_time",
+        "//dynamics:double_integrator",
+        "//third_party:eigen",
+    ],
+)
+
+# Both behind the Steering interface.
+cc_library(
+    name = "double_integrator_steering",
+    srcs = ["double_integrator_steering.cc"],
+    hdrs = ["double_integrator_steering.h"],
+    deps = [
+        ":double_integrator_arc",
+        ":double_integrator_pff",
+        ":double_integrator_tpbvp",
+        ":steering",
+        "//base:check",
+        "//dynamics:double_integrator",
+        "//dynamics:running_cost",
+        "//third_party:absl_status",
+        "//third_party:absl_strings",
+        "//third_party:eigen",
+    ],
+)
+
+# Independent checks (RK4, quadrature, Gramian form, brute force) for the tests.
+cc_library(
+    name = "double_integrator_test_util",
+    testonly = True,
+    hdrs = ["double_integrator_test_util.h"],
+    deps = [
+        ":double_integrator_arc",
+        "//dynamics:double_integrator",
+        "//dynamics:integrator",
+        "//third_party:eigen",
+    ],
+)
+
+cc_test(
+    name = "double_integrator_free_time_test",
+    srcs = ["double_integrator_free_time_test.cc"],
+    deps = [
+        ":double_integrator_free_time",
+        "//third_party:gtest_main",
+    ],
+)
+
+cc_test(
+    name = "double_integrator_tpbvp_test",
+    srcs = ["double_integrator_tpbvp_test.cc"],
+    deps = [
+        ":double_integrator_test_util",
+        ":double_integrator_tpbvp",
+        "//dynamics:double_integrator",
+        "//third_party:eigen",
+        "//third_party:gtest_main",
+    ],
+)
+
+cc_test(
+    name = "double_integrator_pff_test",
+    srcs = ["double_integrator_pff_test.cc"],
+    deps = [
+        ":double_integrator_pff",
+        ":double_integrator_test_util",
+        ":double_integrator_tpbvp",
+        "//dynamics:double_integrator",
+        "//third_party:eigen",
+        "//third_party:gtest_main",
+    ],
+)
+
+cc_test(
+    name = "double_integrator_steering_test",
+    srcs = ["double_integrator_steering_test.cc"],
+    deps = [
+        ":double_integrator_steering",
+        "//dynamics:double_integrator",
+        "//dynamics:running_cost",
+        "//dynamics:trajectory",
+        "//third_party:gtest_main",
+    ],
+)

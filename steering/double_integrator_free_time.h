@@ -1,0 +1,54 @@
+// The one-dimensional free-final-time problem shared by the double
+// integrator's full TPBVP and PFF closed forms.
+//
+//   di::FreeTimeCandidates c = di::FreeTimeLocalMinima(w, k1, k2, k3);
+//   for (int i = 0; i < c.count; ++i) J = min(J, exact_cost_at(c.time[i]));
+//
+// Both closed forms have, for a fixed arrival time T > 0, the cost
+//
+//   J(T) = w T + k1 / T + k2 / T^2 + k3 / T^3,   w > 0, k1 >= 0, k3 >= 0,
+//
+// (the last three terms are the minimum control energy, >= 0 for every T).
+// dJ/dT = w - k1/T^2 - 2 k2/T^3 - 3 k3/T^4, so, multiplied by T^4 > 0, the
+// stationary times are the positive roots of the quartic (no cubic term)
+//
+//   f(T) = w T^4 - k1 T^2 - 2 k2 T - 3 k3,     sign(dJ/dT) = sign(f).
+//
+// Structure used to find every local minimum without a general root solver:
+//  - f(0) = -3 k3 <= 0 and f -> +inf, so J falls then rises; by Descartes'
+//    rule f has 1 or 3 positive roots r1 <= r2 <= r3. J has local minima at
+//    r1 and r3 (f crosses - to +) and a local maximum at r2, so the global
+//    minimum is at r1 or r3.
+//  - f'' = 12 w T^2 - 2 k1: f is concave on [0, Ti] and convex on [Ti, inf),
+//    Ti = sqrt(k1 / (6 w)).
+//  - r1, when it lies in the concave part, is the limit of Newton's method
+//    started at T = 0 (f concave and increasing up to r1: the iterates rise
+//    monotonically and never overshoot). Otherwise f < 0 on [0, Ti] and the
+//    only root lies in the convex part.
+//  - r3, when it lies in the convex part, is the limit of Newton's method
+//    started above every root (Fujiwara's bound): the iterates fall
+//    monotonically. Otherwise every root lies in the concave part, where a
+//    concave f has at most two roots, so there is just r1.
+// Each run stops when it leaves its region (no root there) or converges; a
+// bisection on [0, bound] is the safety net should both fail to rounding.
+// The caller evaluates its own (cancellation-free) J at the candidates: the
+// k-form above is only used for the roots.
+#ifndef KINOPLAN_STEERING_DOUBLE_INTEGRATOR_FREE_TIME_H_
+#define KINOPLAN_STEERING_DOUBLE_INTEGRATOR_FREE_TIME_H_
+
+namespace kinoplan::di {
+
+// The local minimisers of J on T > 0 (one or two, ascending).
+struct FreeTimeCandidates {
+  double time[2] = {0.0, 0.0};
+  int count = 0;
+};
+
+// Local minimisers of J(T) = w T + k1/T + k2/T^2 + k3/T^3 on T > 0.
+// Requires w > 0, k1 >= 0, k3 >= 0, all finite (checked). When k2 = k3 = 0
+// the single minimiser is sqrt(k1 / w) (0 when k1 = 0 as well: J = w T).
+FreeTimeCandidates FreeTimeLocalMinima(double w, double k1, double k2, double k3);
+
+}  // namespace kinoplan::di
+
+#endif  // KINOPLAN_STEERING_DOUBLE_INTEGRATOR_FREE_TIME_H_

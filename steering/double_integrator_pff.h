@@ -1,0 +1,153 @@
+// Optimal free-final-time steering of the d-dimensional double integrator to
+// a position, final velocity free ("partial final state", PFF: Zheng &
+// Tsiotras' FMT*PFF).
+//
+//   using DI = DoubleIntegrator<2>;
+//   DI::State x0;  Eigen::Vector2d p1;  DI::Control r = DI::Control::Ones();
+//   double T;
+//   double J = di::PffCost<2>(x0, p1, r, w, &T);   // cost only: no allocation
+//   di::Arc<2> arc = di::SolvePff<2>(x0, p1, r, w);  // arc.to: the chosen end state
+//
+// Problem: as in double_integrator_tpbvp.h, but only the positions of the
+// first K axes are fixed at T (p_i(T) = p1_i, i < K); the velocities, the
+// positions of axes K..D-1 and T are free. (DoubleIntegrator<3> plans in a
+// 2-D workspace: K = 2, the third axis is free and simply coasts.)
+//
+// Fixed T. Transversality for a free v(T) gives lambda_v(T) = 0, i.e.
+// u(T) = 0. Directly: the fixed-T energy of axis i with final velocity v1 is
+// (double_integrator_tpbvp.h, dp = Delta = p1 - p0 - v0 T, dv = v1 - v0)
+//   E_i(dv) = r_i (12 Delta^2/T^3 - 12 Delta dv/T^2 + 4 dv^2/T),
+// minimised at dv = 3 Delta / (2T), where it is
+//   E_i = 3 r_i Delta_i(T)^2 / T^3,
+// and u_i(t) = 3 Delta_i / T^2 (1 - t/T) (so u_i(T) = 0: transversality
+// holds). Axes i >= K have u_i = 0. Hence
+//   J(T) = w T + sum_{i<K} 3 r_i (a_i - v0_i T)^2 / T^3     (a = p1 - p0)
+//        = w T + k1/T + k2/T^2 + k3/T^3,
+//   k3 = sum 3 r a^2,  k2 = -sum 6 r a v0,  k1 = sum 3 r v0^2,
+// and dJ/dT = 0 <=> w T^4 - k1 T^2 - 2 k2 T - 3 k3 = 0 (all positive roots,
+// global minimum: double_integrator_free_time.h).
+//
+// Round trip (the paper's claim, tested): the full TPBVP to the chosen end
+// state x1* returns the same cost and trajectory. For every T,
+// J_full(T; x1*) >= J_pff(T) with equality at T* (v1* is optimal there), so
+// min_T J_full(T; x1*) = J_full(T*; x1*) = J_pff(T*).
+//
+// Special cases: p0 == p1 on the fixed axes (exactly) gives cost 0, T = 0
+// and the end state `from`; w <= 0 otherwise gives +inf (no optimum, see
+// double_integrator_tpbvp.h).
+#ifndef KINOPLAN_STEERING_DOUBLE_INTEGRATOR_PFF_H_
+#define KINOPLAN_STEERING_DOUBLE_INTEGRATOR_PFF_H_
+
+#include <limits>
+
+#include <Eigen/Core>
+
+#include "dynamics/double_integrator.h"
+#include "steering/double_integrator_arc.h"
+#include "steering/double_integrator_free_time.h"
+
+namespace kinoplan::di {
+
+// J(T) for the fixed arrival time T > 0.
+template <int D, int K = D>
+double PffCostAtTime(const typename DoubleIntegrator<D>::State& from,
+                     const Eigen::Matrix<double, K, 1>& target,
+                     const typename DoubleIntegrator<D>::Control& r, double w, double T) {
+  static_assert(K >= 1 && K <= D, "fixed axes");
+  double energy = 0.0;
+  for (int i = 0; i < K; ++i) {
+    const double delta = target[i] - from[i] - from[D + i] * T;
+    energy += r[i] * delta * delta;
+  }
+  return w * T + 3.0 * energy / (T * T * T);
+}
+
+// The optimal cost (and, if non-null, arrival time) from `from` to the
+// position `target` of the first K axes; +inf when there is none (w <= 0).
+// No allocation: the planners' hot loop.
+template <int D, int K = D>
+double PffCost(const typename DoubleIntegrator<D>::State& from,
+               const Eigen::Matrix<double, K, 1>& target,
+               const typename DoubleIntegrator<D>::Control& r, double w,
+               double* duration = nullptr) {
+  static_assert(K >= 1 && K <= D, "fixed axes");
+  if (from.template head<K>() == target) {
+    if (duration != nullptr) *duration = 0.0;
+    return 0.0;
+  }
+  if (!(w > 0.0)) {
+    if (duration != nullptr) *duration = std::numeric_limits<double>::infinity();
+    return std::numeric_limits<double>::infinity();
+  }
+  double k1 = 0.0, k2 = 0.0, k3 = 0.0;
+  for (int i = 0; i < K; ++i) {
+    const double a = target[i] - from[i];
+    const double v = from[D + i];
+    k3 += 3.0 * r[i] * a * a;
+    k2 -= 6.0 * r[i] * a * v;
+    k1 += 3.0 * r[i] * v * v;
+  }
+  const FreeTimeCandidates c = FreeTimeLocalMinima(w, k1, k2, k3);
+  double best = std::numeric_limits<double>::infinity(), best_t = best;
+  for (int j = 0; j < c.count; ++j) {
+    if (!(c.time[j] > 0.0)) continue;
+    const double J = PffCostAtTime<D, K>(from, target, r, w, c.time[j]);
+    if (J < best) {
+      best = J;
+      best_t = c.time[j];
+    }
+  }
+  if (duration != nullptr) *duration = best_t;
+  return best;
+}
+
+// The minimum-energy arc for the fixed arrival time T > 0; arc.to is the
+// chosen end state (positions of the fixed axes exactly `target`).
+template <int D, int K = D>
+Arc<D> PffArcAtTime(const typename DoubleIntegrator<D>::State& from,
+                    const Eigen::Matrix<double, K, 1>& target,
+                    const typename DoubleIntegrator<D>::Control& r, double w, double T) {
+  Arc<D> arc;
+  arc.from = from;
+  arc.duration = T;
+  for (int i = 0; i < D; ++i) {
+    const double v0 = from[D + i];
+    if (i < K) {
+      const double delta = target[i] - from[i] - v0 * T;
+      arc.u0[i] = 3.0 * delta / (T * T);
+      arc.to[i] = target[i];
+      arc.to[D + i] = v0 + 1.5 * delta / T;
+    } else {
+      arc.u0[i] = 0.0;
+      arc.to[i] = from[i] + v0 * T;
+      arc.to[D + i] = v0;
+    }
+    arc.u1[i] = 0.0;
+  }
+  arc.cost = PffCostAtTime<D, K>(from, target, r, w, T);
+  return arc;
+}
+
+// The optimal arc (free T and final velocity). Infeasible (cost +inf) when
+// w <= 0 and the positions differ.
+template <int D, int K = D>
+Arc<D> SolvePff(const typename DoubleIntegrator<D>::State& from,
+                const Eigen::Matrix<double, K, 1>& target,
+                const typename DoubleIntegrator<D>::Control& r, double w) {
+  double T = 0.0;
+  const double J = PffCost<D, K>(from, target, r, w, &T);
+  if (!(J < std::numeric_limits<double>::infinity()) || T == 0.0) {
+    Arc<D> arc;
+    arc.from = from;
+    arc.to = from;
+    if (T == 0.0) arc.cost = 0.0;
+    return arc;
+  }
+  Arc<D> arc = PffArcAtTime<D, K>(from, target, r, w, T);
+  arc.cost = J;
+  return arc;
+}
+
+}  // namespace kinoplan::di
+
+#endif  // KINOPLAN_STEERING_DOUBLE_INTEGRATOR_PFF_H_
