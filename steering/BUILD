@@ -136,3 +136,71 @@ cc_test(
         "//third_party:gtest_main",
     ],
 )
+
+# --- Ipopt collocation (owner: ipopt). The only steering target linking Ipopt.
+# Second derivatives of the known models' dynamics (for the exact Hessian).
+cc_library(
+    name = "ipopt_second_derivatives",
+    srcs = ["ipopt_second_derivatives.cc"],
+    hdrs = ["ipopt_second_derivatives.h"],
+    deps = [
+        "//dynamics:double_integrator",
+        "//dynamics:kinematic_car",
+        "//dynamics:system",
+        "//dynamics:types",
+        "//third_party:eigen",
+    ],
+)
+
+cc_test(
+    name = "ipopt_second_derivatives_test",
+    srcs = ["ipopt_second_derivatives_test.cc"],
+    deps = [
+        ":ipopt_second_derivatives",
+        "//dynamics:double_integrator",
+        "//dynamics:kinematic_car",
+        "//third_party:gtest_main",
+    ],
+)
+
+# Hermite-Simpson direct collocation, free final time, solved with Ipopt.
+cc_library(
+    name = "ipopt_collocation",
+    srcs = [
+        "ipopt_collocation.cc",
+        "ipopt_collocation_internal.cc",
+        "ipopt_collocation_internal.h",
+    ],
+    hdrs = ["ipopt_collocation.h"],
+    deps = [
+        ":ipopt_second_derivatives",
+        "//base:check",
+        "//dynamics:kinematic_car",
+        "//dynamics:running_cost",
+        "//dynamics:system",
+        "//dynamics:trajectory",
+        "//dynamics:types",
+        "//third_party:absl_status",
+        "//third_party:absl_strings",
+        "//third_party:eigen",
+        "//third_party:ipopt",
+    ],
+)
+
+cc_test(
+    name = "ipopt_collocation_test",
+    srcs = [
+        "ipopt_collocation_internal.h",
+        "ipopt_collocation_test.cc",
+    ],
+    deps = [
+        ":ipopt_collocation",
+        ":ipopt_second_derivatives",
+        "//dynamics:double_integrator",
+        "//dynamics:integrator",
+        "//dynamics:kinematic_car",
+        "//dynamics:trajectory",
+        "//third_party:gtest_main",
+        "//third_party:ipopt",
+    ],
+)

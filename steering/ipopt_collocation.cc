@@ -1,0 +1,451 @@
+#include "steering/ipopt_collocation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <utility>
+
+#include <coin/IpIpoptApplication.hpp>
+#include <coin/IpSolveStatistics.hpp>
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+#include "base/check.h"
+#include "dynamics/kinematic_car.h"
+#include "steering/ipopt_collocation_internal.h"
+#include "steering/ipopt_second_derivatives.h"
+
+namespace kinoplan {
+
+using internal::CollocationNlp;
+using internal::HermiteSimpsonTranscription;
+
+absl::Status IpoptCollocationOptions::Validate() const {
+  auto bad = [](const std::string& what) {
+    return absl::InvalidArgumentError(absl::StrCat("IpoptCollocationOptions: ", what));
+  };
+  if (intervals < 2 || intervals > 10000) return bad(absl::StrCat("intervals = ", intervals, " must be in [2, 10000]"));
+  if (!(tf_min > 0) || !(tf_max > tf_min) || !std::isfinite(tf_max)) {
+    return bad(absl::StrCat("need 0 < tf_min < tf_max < inf, got tf_min = ", tf_min,
+                            ", tf_max = ", tf_max));
+  }
+  if (!(max_end_error > 0)) return bad(absl::StrCat("max_end_error = ", max_end_error, " must be > 0"));
+  if (!(bound_tolerance >= 0)) return bad(absl::StrCat("bound_tolerance = ", bound_tolerance, " must be >= 0"));
+  if (samples_per_interval < 1 || samples_per_interval > 1000) {
+    return bad(absl::StrCat("samples_per_interval = ", samples_per_interval, " must be in [1, 1000]"));
+  }
+  if (!(resimulation_max_step > 0)) {
+    return bad(absl::StrCat("resimulation_max_step = ", resimulation_max_step, " must be > 0"));
+  }
+  if (!(tolerance > 0)) return bad(absl::StrCat("tolerance = ", tolerance, " must be > 0"));
+  if (max_iterations < 1) return bad(absl::StrCat("max_iterations = ", max_iterations, " must be >= 1"));
+  if (!(max_cpu_seconds > 0)) return bad(absl::StrCat("max_cpu_seconds = ", max_cpu_seconds, " must be > 0"));
+  if (!(guess_speed > 0)) return bad(absl::StrCat("guess_speed = ", guess_speed, " must be > 0"));
+  if (random_guesses < 0) return bad(absl::StrCat("random_guesses = ", random_guesses, " must be >= 0"));
+  if (print_level < 0 || print_level > 12) return bad(absl::StrCat("print_level = ", print_level, " must be in [0, 12]"));
+  return absl::OkStatus();
+}
+
+const char* CollocationStatusName(CollocationStatus status) {
+  switch (status) {
+    case CollocationStatus::kSolved: return "solved";
+    case CollocationStatus::kSolverFailed: return "solver_failed";
+    case CollocationStatus::kEndErrorTooLarge: return "end_error_too_large";
+    case CollocationStatus::kBoundsViolated: return "bounds_violated";
+  }
+  return "unknown";
+}
+
+std::string CollocationResult::FailureReason() const {
+  switch (status) {
+    case CollocationStatus::kSolved: return "solved";
+    case CollocationStatus::kEndErrorTooLarge: return "end_error";
+    case CollocationStatus::kBoundsViolated: return "bounds";
+    case CollocationStatus::kSolverFailed:
+      return attempts.empty() ? "ipopt:no_attempt" : "ipopt:" + attempts.front().ipopt_status;
+  }
+  return "unknown";
+}
+
+CollocationProblem CollocationProblem::Partial(const System& system, const StateVector& from,
+                                               const Eigen::Vector2d& goal) {
+  CollocationProblem p;
+  p.initial_state = from;
+  p.terminal_state = StateVector::Zero(system.state_dim());
+  const auto& idx = system.position_indices();
+  p.terminal_indices = {idx[0], idx[1]};
+  p.terminal_state[idx[0]] = goal[0];
+  p.terminal_state[idx[1]] = goal[1];
+  std::sort(p.terminal_indices.begin(), p.terminal_indices.end());
+  return p;
+}
+
+CollocationProblem CollocationProblem::Full(const System& system, const StateVector& from,
+                                            const StateVector& to) {
+  CollocationProblem p;
+  p.initial_state = from;
+  p.terminal_state = to;
+  for (int i = 0; i < system.state_dim(); ++i) p.terminal_indices.push_back(i);
+  return p;
+}
+
+// --- The implementation ----------------------------------------------------------
+
+class IpoptCollocationImpl {
+ public:
+  IpoptCollocationImpl(const System& system, RunningCost cost, IpoptCollocationOptions options)
+      : system_(system),
+        cost_(std::move(cost)),
+        options_(options),
+        d2f_(options.exact_hessian ? MakeSecondDerivatives(system) : nullptr),
+        tr_(system_, cost_, options_.intervals, d2f_.get()),
+        app_(IpoptApplicationFactory()) {
+    Ipopt::SmartPtr<Ipopt::OptionsList> o = app_->Options();
+    o->SetStringValue("sb", "yes");  // no banner (print_level 0 alone keeps it)
+    o->SetIntegerValue("print_level", options_.print_level);
+    o->SetNumericValue("tol", options_.tolerance);
+    o->SetIntegerValue("max_iter", options_.max_iterations);
+    o->SetNumericValue("max_cpu_time", options_.max_cpu_seconds);
+    o->SetStringValue("hessian_approximation", d2f_ ? "exact" : "limited-memory");
+    o->SetStringValue("mu_strategy", "adaptive");
+    // "" skips the options file: an ipopt.opt in the working directory
+    // would otherwise override these settings.
+    const Ipopt::ApplicationReturnStatus s = app_->Initialize("");
+    KINOPLAN_CHECK(s == Ipopt::Solve_Succeeded) << "Ipopt initialisation failed: " << s;
+  }
+
+  const System& system() const { return system_; }
+  const RunningCost& cost() const { return cost_; }
+  const IpoptCollocationOptions& options() const { return options_; }
+  bool exact_hessian() const { return d2f_ != nullptr; }
+
+  absl::Status ValidateProblem(const CollocationProblem& p) const {
+    const int n = system_.state_dim();
+    if (p.initial_state.size() != n || p.terminal_state.size() != n) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "collocation problem: initial_state / terminal_state have ", p.initial_state.size(),
+          " / ", p.terminal_state.size(), " entries, ", system_.name(), " has ", n));
+    }
+    if (!p.initial_state.allFinite()) {
+      return absl::InvalidArgumentError("collocation problem: initial_state is not finite");
+    }
+    if (!system_.StateWithinBounds(p.initial_state, 1e-9)) {
+      return absl::InvalidArgumentError("collocation problem: initial_state is outside the "
+                                        "system's state bounds");
+    }
+    if (p.terminal_indices.empty()) {
+      return absl::InvalidArgumentError("collocation problem: no terminal_indices");
+    }
+    for (size_t j = 0; j < p.terminal_indices.size(); ++j) {
+      const int i = p.terminal_indices[j];
+      if (i < 0 || i >= n || (j > 0 && i <= p.terminal_indices[j - 1])) {
+        return absl::InvalidArgumentError(
+            "collocation problem: terminal_indices must be sorted, distinct, in [0, n)");
+      }
+      const Bounds& b = system_.bounds();
+      if (!std::isfinite(p.terminal_state[i]) || p.terminal_state[i] < b.state_lower[i] ||
+          p.terminal_state[i] > b.state_upper[i]) {
+        return absl::InvalidArgumentError(absl::StrCat(
+            "collocation problem: terminal_state[", i, "] = ", p.terminal_state[i],
+            " is not finite or outside the bounds"));
+      }
+    }
+    return absl::OkStatus();
+  }
+
+  std::vector<CollocationGuess> DefaultGuesses(const CollocationProblem& p) const {
+    std::vector<CollocationGuess> out;
+    if (dynamic_cast<const KinematicCar*>(&system_) != nullptr &&
+        std::find(p.terminal_indices.begin(), p.terminal_indices.end(), KinematicCar::kX) !=
+            p.terminal_indices.end() &&
+        std::find(p.terminal_indices.begin(), p.terminal_indices.end(), KinematicCar::kY) !=
+            p.terminal_indices.end()) {
+      out.push_back(CarGuess(p, /*reverse=*/false));
+      out.push_back(CarGuess(p, /*reverse=*/true));
+    } else {
+      out.push_back(LineGuess(p, "line", LineTf(p)));
+    }
+    return out;
+  }
+
+  absl::StatusOr<CollocationResult> Solve(const CollocationProblem& p,
+                                          const std::vector<CollocationGuess>* user_guesses) {
+    if (absl::Status s = ValidateProblem(p); !s.ok()) return s;
+    const std::vector<CollocationGuess> guesses =
+        user_guesses != nullptr ? *user_guesses : DefaultGuesses(p);
+    for (const CollocationGuess& g : guesses) {
+      if (static_cast<int>(g.x.size()) != options_.intervals + 1 ||
+          static_cast<int>(g.u.size()) != options_.intervals + 1 || !(g.tf > 0)) {
+        return absl::InvalidArgumentError(absl::StrCat(
+            "collocation guess '", g.name, "': needs ", options_.intervals + 1,
+            " knot states and controls and tf > 0"));
+      }
+    }
+    CollocationResult result;
+    Trajectory best_traj;
+    int best = -1;
+    // Best = the cheapest accepted attempt; failing that, the first
+    // converged one; failing that, the first.
+    const auto rank = [](const CollocationAttempt& a) {
+      return a.accepted ? 0 : a.converged ? 1 : 2;
+    };
+    const auto attempt = [&](const CollocationGuess& g) {
+      Trajectory traj;
+      result.attempts.push_back(SolveOne(p, g, &traj));
+      const int i = static_cast<int>(result.attempts.size()) - 1;
+      const CollocationAttempt& a = result.attempts.back();
+      const bool better =
+          best < 0 || rank(a) < rank(result.attempts[best]) ||
+          (a.accepted && result.attempts[best].accepted && a.cost < result.attempts[best].cost);
+      if (better) {
+        best = i;
+        best_traj = std::move(traj);
+      }
+    };
+    for (const CollocationGuess& g : guesses) attempt(g);
+    if (user_guesses == nullptr && !(best >= 0 && result.attempts[best].accepted)) {
+      std::mt19937_64 rng(options_.seed);
+      for (int r = 0; r < options_.random_guesses; ++r) {
+        attempt(RandomGuess(p, r, &rng));
+        if (result.attempts[best].accepted) break;
+      }
+    }
+    KINOPLAN_CHECK(best >= 0);
+    const CollocationAttempt& a = result.attempts[best];
+    result.trajectory = std::move(best_traj);
+    result.cost = a.cost;
+    result.tf = result.trajectory.empty() ? 0.0 : result.trajectory.t.back();
+    result.end_error = a.end_error;
+    result.guess = a.guess;
+    if (a.accepted) {
+      result.status = CollocationStatus::kSolved;
+    } else if (!a.converged) {
+      result.status = CollocationStatus::kSolverFailed;
+      result.message = absl::StrCat("Ipopt did not converge from any of ",
+                                    result.attempts.size(), " guesses (first: ",
+                                    result.attempts.front().ipopt_status, ")");
+    } else if (a.end_error > options_.max_end_error) {
+      result.status = CollocationStatus::kEndErrorTooLarge;
+      result.message = absl::StrFormat(
+          "re-integrated end error %.3g exceeds max_end_error %.3g (guess '%s')", a.end_error,
+          options_.max_end_error, a.guess);
+    } else {
+      result.status = CollocationStatus::kBoundsViolated;
+      result.message = absl::StrFormat(
+          "re-integrated states leave the state bounds by %.3g > bound_tolerance %.3g",
+          a.bound_violation, options_.bound_tolerance);
+    }
+    return result;
+  }
+
+ private:
+  double LineTf(const CollocationProblem& p) const {
+    double d2 = 0.0;
+    for (int i : system_.position_indices()) {
+      const bool fixed = std::find(p.terminal_indices.begin(), p.terminal_indices.end(), i) !=
+                         p.terminal_indices.end();
+      if (fixed) d2 += std::pow(p.terminal_state[i] - p.initial_state[i], 2);
+    }
+    return std::clamp(1.0 + std::sqrt(d2) / options_.guess_speed, options_.tf_min,
+                      options_.tf_max);
+  }
+
+  // The straight line in the state: terminal components interpolate to
+  // their targets, the others stay at x0; zero controls (clamped).
+  CollocationGuess LineGuess(const CollocationProblem& p, std::string name, double tf) const {
+    const int N = options_.intervals;
+    CollocationGuess g;
+    g.name = std::move(name);
+    g.tf = tf;
+    StateVector target = p.initial_state;
+    for (int i : p.terminal_indices) target[i] = p.terminal_state[i];
+    const ControlVector u0 = system_.ClampControl(ControlVector::Zero(system_.control_dim()));
+    for (int k = 0; k <= N; ++k) {
+      const double s = static_cast<double>(k) / N;
+      g.x.push_back(p.initial_state + s * (target - p.initial_state));
+      g.u.push_back(u0);
+    }
+    return g;
+  }
+
+  CollocationGuess CarGuess(const CollocationProblem& p, bool reverse) const {
+    constexpr int X = KinematicCar::kX, Y = KinematicCar::kY, TH = KinematicCar::kTheta,
+                  V = KinematicCar::kV;
+    const int N = options_.intervals;
+    const Bounds& b = system_.bounds();
+    const StateVector& x0 = p.initial_state;
+    const double dx = p.terminal_state[X] - x0[X], dy = p.terminal_state[Y] - x0[Y];
+    const double dist = std::hypot(dx, dy);
+    const double a_max = std::isfinite(b.control_upper[KinematicCar::kAccel])
+                             ? std::max(1e-3, b.control_upper[KinematicCar::kAccel])
+                             : 1.0;
+    const double tf = std::clamp(dist / options_.guess_speed + 2.0 * std::abs(x0[V]) / a_max,
+                                 options_.tf_min, options_.tf_max);
+    // Heading towards the goal (+ pi when reversing), on the branch nearest theta(0).
+    double psi = dist > 1e-9 ? std::atan2(dy, dx) : x0[TH];
+    if (reverse) psi += M_PI;
+    psi = x0[TH] + std::remainder(psi - x0[TH], 2.0 * M_PI);
+    const double v_line = std::clamp((reverse ? -dist : dist) / tf, b.state_lower[V],
+                                     b.state_upper[V]);
+    CollocationGuess g;
+    g.name = reverse ? "reverse" : "forward";
+    g.tf = tf;
+    ControlVector u(2);
+    u[KinematicCar::kOmega] = (psi - x0[TH]) / tf;
+    u[KinematicCar::kAccel] = (v_line - x0[V]) / tf;
+    u = system_.ClampControl(u);
+    for (int k = 0; k <= N; ++k) {
+      const double s = static_cast<double>(k) / N;
+      StateVector x = x0;
+      x[X] = x0[X] + s * dx;
+      x[Y] = x0[Y] + s * dy;
+      x[TH] = x0[TH] + s * (psi - x0[TH]);
+      x[V] = x0[V] + s * (v_line - x0[V]);
+      for (int i : p.terminal_indices) {
+        if (i != X && i != Y) x[i] = x0[i] + s * (p.terminal_state[i] - x0[i]);
+      }
+      g.x.push_back(x);
+      g.u.push_back(u);
+    }
+    return g;
+  }
+
+  // A line guess with a random final time, random non-terminal components
+  // and random controls within the bounds (where finite).
+  CollocationGuess RandomGuess(const CollocationProblem& p, int r, std::mt19937_64* rng) const {
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const double tf_hi = std::min(options_.tf_max, 3.0 * LineTf(p) + 2.0);
+    const double tf = options_.tf_min + unit(*rng) * (tf_hi - options_.tf_min);
+    CollocationGuess g = LineGuess(p, absl::StrCat("random", r), tf);
+    const Bounds& b = system_.bounds();
+    const int N = options_.intervals;
+    const auto draw = [&](double lo, double hi, double center, double spread) {
+      lo = std::isfinite(lo) ? lo : center - spread;
+      hi = std::isfinite(hi) ? hi : center + spread;
+      return lo + unit(*rng) * (hi - lo);
+    };
+    // One random value per non-terminal component, reached linearly.
+    StateVector end = g.x.back();
+    for (int i = 0; i < system_.state_dim(); ++i) {
+      const bool fixed = std::find(p.terminal_indices.begin(), p.terminal_indices.end(), i) !=
+                         p.terminal_indices.end();
+      if (!fixed) end[i] = draw(b.state_lower[i], b.state_upper[i], p.initial_state[i], M_PI);
+    }
+    ControlVector u(system_.control_dim());
+    for (int i = 0; i < u.size(); ++i) u[i] = draw(b.control_lower[i], b.control_upper[i], 0, 1);
+    for (int k = 0; k <= N; ++k) {
+      const double s = static_cast<double>(k) / N;
+      g.x[k] = p.initial_state + s * (end - p.initial_state);
+      g.u[k] = u;
+    }
+    return g;
+  }
+
+  CollocationAttempt SolveOne(const CollocationProblem& p, const CollocationGuess& g,
+                              Trajectory* traj) {
+    const int nv = tr_.num_variables();
+    std::vector<double> lower(nv), upper(nv), start(nv);
+    tr_.VariableBounds(p, options_.tf_min, options_.tf_max, lower.data(), upper.data());
+    tr_.Pack(g, start.data());
+    for (int i = 0; i < nv; ++i) start[i] = std::clamp(start[i], lower[i], upper[i]);
+    Ipopt::SmartPtr<CollocationNlp> nlp =
+        new CollocationNlp(tr_, std::move(lower), std::move(upper), std::move(start));
+    const Ipopt::ApplicationReturnStatus status = app_->OptimizeTNLP(nlp);
+    CollocationAttempt a;
+    a.guess = g.name;
+    a.ipopt_status = internal::IpoptStatusName(status);
+    a.converged = (status == Ipopt::Solve_Succeeded ||
+                   status == Ipopt::Solved_To_Acceptable_Level) &&
+                  static_cast<int>(nlp->solution().size()) == nv;
+    if (Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app_->Statistics(); IsValid(stats)) {
+      a.iterations = stats->IterationCount();
+    }
+    a.objective = nlp->objective();
+    if (static_cast<int>(nlp->solution().size()) != nv) return a;
+    Resimulated(p, nlp->solution().data(), traj, &a);
+    a.accepted = a.converged && a.end_error <= options_.max_end_error &&
+                 a.bound_violation <= options_.bound_tolerance;
+    return a;
+  }
+
+  // The first-order-hold trajectory of the knot controls in z, sampled
+  // samples_per_interval times per interval, with re-integrated states.
+  void Resimulated(const CollocationProblem& p, const double* z, Trajectory* traj,
+                   CollocationAttempt* a) const {
+    const int N = options_.intervals, S = options_.samples_per_interval, m = tr_.m();
+    const double tf = z[tr_.tf_index()], h = tf / N;
+    traj->clear();
+    for (int k = 0; k <= N; ++k) {
+      const ControlVector uk = Eigen::Map<const Eigen::VectorXd>(z + tr_.u_index(k), m);
+      if (k == N) {
+        traj->Append(tf, p.initial_state, uk);
+        break;
+      }
+      const ControlVector uk1 = Eigen::Map<const Eigen::VectorXd>(z + tr_.u_index(k + 1), m);
+      for (int s = 0; s < S; ++s) {
+        const double frac = static_cast<double>(s) / S;
+        traj->Append((k + frac) * h, p.initial_state, uk + frac * (uk1 - uk));
+      }
+    }
+    const std::vector<StateVector> xs = Resimulate(system_, *traj, options_.resimulation_max_step);
+    traj->x = xs;
+    a->cost = TrajectoryCost(cost_, *traj);
+    double e2 = 0.0;
+    for (int i : p.terminal_indices) e2 += std::pow(xs.back()[i] - p.terminal_state[i], 2);
+    a->end_error = std::sqrt(e2);
+    const Bounds& b = system_.bounds();
+    double violation = 0.0;
+    for (const StateVector& x : xs) {
+      if (!x.allFinite()) {
+        violation = std::numeric_limits<double>::infinity();
+        break;
+      }
+      violation = std::max(violation, (b.state_lower - x).maxCoeff());
+      violation = std::max(violation, (x - b.state_upper).maxCoeff());
+    }
+    a->bound_violation = violation;
+  }
+
+  const System& system_;
+  RunningCost cost_;
+  IpoptCollocationOptions options_;
+  std::unique_ptr<DynamicsSecondDerivatives> d2f_;
+  HermiteSimpsonTranscription tr_;
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
+};
+
+// --- Public forwarding -------------------------------------------------------------
+
+absl::StatusOr<std::unique_ptr<IpoptCollocation>> IpoptCollocation::Create(
+    const System& system, RunningCost cost, IpoptCollocationOptions options) {
+  if (absl::Status s = options.Validate(); !s.ok()) return s;
+  if (absl::Status s = cost.Validate(system.control_dim()); !s.ok()) return s;
+  return std::unique_ptr<IpoptCollocation>(new IpoptCollocation(
+      std::make_unique<IpoptCollocationImpl>(system, std::move(cost), options)));
+}
+
+IpoptCollocation::IpoptCollocation(std::unique_ptr<IpoptCollocationImpl> impl)
+    : impl_(std::move(impl)) {}
+IpoptCollocation::~IpoptCollocation() = default;
+
+absl::StatusOr<CollocationResult> IpoptCollocation::Solve(const CollocationProblem& problem) {
+  return impl_->Solve(problem, nullptr);
+}
+
+absl::StatusOr<CollocationResult> IpoptCollocation::SolveFrom(
+    const CollocationProblem& problem, const std::vector<CollocationGuess>& guesses) {
+  if (guesses.empty()) return absl::InvalidArgumentError("SolveFrom: no guesses");
+  return impl_->Solve(problem, &guesses);
+}
+
+std::vector<CollocationGuess> IpoptCollocation::DefaultGuesses(
+    const CollocationProblem& problem) const {
+  return impl_->DefaultGuesses(problem);
+}
+
+const System& IpoptCollocation::system() const { return impl_->system(); }
+const RunningCost& IpoptCollocation::cost() const { return impl_->cost(); }
+const IpoptCollocationOptions& IpoptCollocation::options() const { return impl_->options(); }
+bool IpoptCollocation::uses_exact_hessian() const { return impl_->exact_hessian(); }
+
+}  // namespace kinoplan

@@ -1,0 +1,199 @@
+// Free-final-time optimal control by direct collocation, solved with Ipopt.
+//
+//   KinematicCar car;
+//   RunningCost cost{1.0, ControlVector::Ones(2)};
+//   absl::StatusOr<std::unique_ptr<IpoptCollocation>> solver =
+//       IpoptCollocation::Create(car, cost, IpoptCollocationOptions{});
+//   CollocationProblem pff = CollocationProblem::Partial(car, x0, Eigen::Vector2d(0, 0));
+//   absl::StatusOr<CollocationResult> r = (*solver)->Solve(pff);
+//   if (r.ok() && r->ok()) use(r->trajectory, r->cost, r->end_error);
+//   else if (r.ok()) count(r->FailureReason());     // a normal "no solution" outcome
+//
+// ## The problem
+//   minimise  J = integral_0^tf (w_t + u' R u) dt      over u(.), tf in [tf_min, tf_max]
+//   s.t.      dx/dt = f(x, u),  x(0) = x0,  x_i(tf) = target_i for i in terminal_indices,
+//             state_lower <= x <= state_upper, control_lower <= u <= control_upper
+// (the bounds are the system's bounds()). PFF: terminal_indices = the
+// position (the heading and speed at tf are free); full TPBVP: every index.
+//
+// ## Transcription: Hermite-Simpson (separated form) with a first-order-hold control
+// N intervals of h = tf / N; knots t_k = k h. Decision vector, in order:
+//   [x_0, u_0, xm_0,  x_1, u_1, xm_1,  ...,  x_{N-1}, u_{N-1}, xm_{N-1},  x_N, u_N,  tf]
+// (states n, controls m; xm_k is the state at the interval's midpoint).
+// The control is linear between knots, so its midpoint value is
+// um_k = (u_k + u_{k+1}) / 2 (not a variable). With f_k = f(x_k, u_k) and
+// fm_k = f(xm_k, um_k), each interval k has 2n equality constraints
+//   midpoint:  xm_k - (x_k + x_{k+1}) / 2 - h/8 (f_k - f_{k+1}) = 0
+//   defect:    x_{k+1} - x_k - h/6 (f_k + 4 fm_k + f_{k+1}) = 0
+// (Simpson's rule on the cubic Hermite interpolant; local error O(h^5)).
+// The objective is the exact integral of the running cost under the
+// first-order hold, sum_k h (w_t + (u_k'Ru_k + u_k'Ru_{k+1} + u_{k+1}'Ru_{k+1}) / 3),
+// which is also what TrajectoryCost computes on the returned trajectory.
+// x_0 and the terminal components of x_N are fixed through their bounds;
+// the bounds apply to every x_k, xm_k and u_k (a linear control between
+// bounded knots stays bounded). Constraint Jacobian: exact and sparse (each
+// interval's rows touch its own x_k..u_{k+1} and tf), from
+// System::Jacobians. Lagrangian Hessian: exact from the models' second
+// derivatives (ipopt_second_derivatives.h), else Ipopt's L-BFGS.
+//
+// ## What is returned
+// The knot controls define the control for all t (first-order hold). The
+// returned Trajectory samples it `samples_per_interval` times per interval
+// (the convention's linear interpolation reproduces it exactly), and its
+// states are NOT the collocation iterates: they are re-integrated from x0
+// with RK4 of step <= resimulation_max_step under that control. `end_error`
+// is the terminal error of exactly that trajectory, and `cost` its
+// TrajectoryCost. A result is kSolved only when Ipopt converged, the
+// end_error is <= max_end_error and the re-integrated states stay within
+// bounds (to bound_tolerance); otherwise status and message say why.
+//
+// ## Initial guesses and local minima
+// For the kinematic car: a forward guess (straight line to the target,
+// heading towards it, unwrapped to the branch nearest theta(0), positive
+// speed) and a reversing one (heading + pi, negative speed); tf guess =
+// distance / guess_speed + 2 |v0| / a_max. Other systems: the straight line
+// in the state between x0 and the target. All default guesses are solved
+// and the cheapest accepted solution is kept; if none is accepted, up to
+// `random_guesses` random guesses (seeded from `seed`) are tried in turn.
+//
+// Not thread-safe, and not usable from two threads even with two instances:
+// Ipopt 3.11's MUMPS is not thread-safe. Parallelise with processes.
+#ifndef KINOPLAN_STEERING_IPOPT_COLLOCATION_H_
+#define KINOPLAN_STEERING_IPOPT_COLLOCATION_H_
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "absl/status/status.h"
+#include "absl/status/statusor.h"
+#include "dynamics/running_cost.h"
+#include "dynamics/system.h"
+#include "dynamics/trajectory.h"
+#include "dynamics/types.h"
+
+namespace kinoplan {
+
+struct IpoptCollocationOptions {
+  int intervals = 20;                   // N Hermite-Simpson intervals (>= 2)
+  double tf_min = 0.1;                  // final-time bounds [s], 0 < tf_min < tf_max
+  double tf_max = 20.0;
+  double max_end_error = 1e-4;          // accepted re-integrated terminal error (norm over
+                                        // the terminal components, e.g. metres for PFF)
+  double bound_tolerance = 1e-4;        // accepted excursion of re-integrated states
+                                        // beyond the state bounds (between samples)
+  int samples_per_interval = 4;         // returned samples per interval (>= 1)
+  double resimulation_max_step = 0.002; // RK4 step bound of the re-integration [s]
+  bool exact_hessian = true;            // false: Ipopt's L-BFGS (5-8x slower here)
+  double tolerance = 1e-9;              // Ipopt `tol`
+  int max_iterations = 300;             // Ipopt `max_iter` per guess
+  double max_cpu_seconds = 10.0;        // Ipopt `max_cpu_time` per guess
+  double guess_speed = 1.0;             // car guess: cruise speed for the tf guess [m/s]
+  int random_guesses = 4;               // fallback guesses when no default guess succeeds
+  uint64_t seed = 1;                    // of the fallback guesses (fresh per Solve)
+  int print_level = 0;                  // Ipopt `print_level` (0: silent)
+
+  absl::Status Validate() const;
+};
+
+// x(0) = initial_state; x_i(tf) = terminal_state[i] for i in terminal_indices.
+struct CollocationProblem {
+  StateVector initial_state;
+  std::vector<int> terminal_indices;  // sorted, distinct, in [0, n)
+  StateVector terminal_state;         // size n; only terminal_indices are used
+
+  // PFF: the end position is `goal`, everything else at tf is free.
+  static CollocationProblem Partial(const System& system, const StateVector& from,
+                                    const Eigen::Vector2d& goal);
+  // Full TPBVP: every component of the end state is fixed.
+  static CollocationProblem Full(const System& system, const StateVector& from,
+                                 const StateVector& to);
+};
+
+// A starting point for the solver: the knot states and controls (N + 1 each)
+// and the final time. Midpoint states are taken as the knot averages.
+struct CollocationGuess {
+  std::string name;  // "forward", "reverse", "line", "random3", ...
+  double tf = 1.0;
+  std::vector<StateVector> x;
+  std::vector<ControlVector> u;
+};
+
+enum class CollocationStatus {
+  kSolved,            // accepted: converged, end error and bounds within tolerance
+  kSolverFailed,      // Ipopt did not converge for any guess
+  kEndErrorTooLarge,  // converged, but the re-integrated end error is too large
+  kBoundsViolated,    // converged, but the re-integrated states leave the bounds
+};
+const char* CollocationStatusName(CollocationStatus status);
+
+// One solve from one guess.
+struct CollocationAttempt {
+  std::string guess;           // the guess's name
+  std::string ipopt_status;    // e.g. "Solve_Succeeded", "Maximum_Iterations_Exceeded"
+  bool converged = false;      // Ipopt reported success (or an acceptable level)
+  int iterations = 0;
+  double objective = 0.0;      // the collocation objective at Ipopt's last iterate
+  double cost = 0.0;           // TrajectoryCost of the re-integrated trajectory
+  double end_error = 0.0;      // re-integrated terminal error
+  double bound_violation = 0.0;  // max excursion beyond the state bounds
+  bool accepted = false;
+};
+
+struct CollocationResult {
+  CollocationStatus status = CollocationStatus::kSolverFailed;
+  std::string message;       // why it failed (empty when solved)
+  Trajectory trajectory;     // re-integrated, t from 0 to tf (the best attempt, even on failure)
+  double cost = 0.0;         // TrajectoryCost(trajectory)
+  double tf = 0.0;
+  double end_error = 0.0;    // |x_T(tf) - target_T| of `trajectory`
+  std::string guess;         // name of the winning guess
+  std::vector<CollocationAttempt> attempts;
+
+  bool ok() const { return status == CollocationStatus::kSolved; }
+  // A short key for counting failures: "solved", "ipopt:<status>",
+  // "end_error", "bounds".
+  std::string FailureReason() const;
+};
+
+class IpoptCollocationImpl;
+
+class IpoptCollocation {
+ public:
+  // InvalidArgument when the options or the cost are invalid. `system` must
+  // outlive the solver.
+  static absl::StatusOr<std::unique_ptr<IpoptCollocation>> Create(
+      const System& system, RunningCost cost, IpoptCollocationOptions options = {});
+  ~IpoptCollocation();
+  IpoptCollocation(const IpoptCollocation&) = delete;
+  IpoptCollocation& operator=(const IpoptCollocation&) = delete;
+
+  // InvalidArgument for a malformed problem (dimensions, indices, non-finite
+  // values, x0 outside the bounds); otherwise a result whose status says
+  // whether a solution was found.
+  absl::StatusOr<CollocationResult> Solve(const CollocationProblem& problem);
+  // The same from the caller's guesses only (no default or random guesses).
+  absl::StatusOr<CollocationResult> SolveFrom(const CollocationProblem& problem,
+                                              const std::vector<CollocationGuess>& guesses);
+
+  // The default guesses Solve starts from.
+  std::vector<CollocationGuess> DefaultGuesses(const CollocationProblem& problem) const;
+
+  const System& system() const;
+  const RunningCost& cost() const;
+  const IpoptCollocationOptions& options() const;
+  // Whether the exact Hessian is used (the option is on and the model's
+  // second derivatives are known).
+  bool uses_exact_hessian() const;
+
+ private:
+  explicit IpoptCollocation(std::unique_ptr<IpoptCollocationImpl> impl);
+  std::unique_ptr<IpoptCollocationImpl> impl_;
+};
+
+}  // namespace kinoplan
+
+#endif  // KINOPLAN_STEERING_IPOPT_COLLOCATION_H_
