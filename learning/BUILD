@@ -89,3 +89,37 @@ cc_test(
         "//third_party:gtest_main",
     ],
 )
+
+# The kinematic car's learned PFF models: features and model directory.
+cc_library(
+    name = "car_model",
+    srcs = ["car_model.cc"],
+    hdrs = ["car_model.h"],
+    deps = [
+        ":mlp",
+        ":mlp_io",
+        "//third_party:absl_status",
+        "//third_party:absl_strings",
+        "//third_party:eigen",
+        "//third_party:json",
+    ],
+)
+
+cc_binary(
+    name = "mlp_benchmark",
+    srcs = ["mlp_benchmark.cc"],
+    deps = [
+        ":car_model",
+        ":mlp",
+        ":trainer",
+        "//third_party:benchmark_main",
+        "//third_party:eigen",
+    ],
+)
+
+sh_test(
+    name = "mlp_benchmark_smoke_test",
+    srcs = ["benchmark_smoke_test.sh"],
+    args = ["$(location :mlp_benchmark)"],
+    data = [":mlp_benchmark"],
+)

@@ -1,0 +1,128 @@
+#include "learning/car_model.h"
+
+#include <nlohmann/json.hpp>
+
+#include "absl/strings/str_cat.h"
+#include "learning/mlp_io.h"
+
+namespace kinoplan {
+
+const char* CarFeatureSetName(CarFeatureSet set) {
+  return set == CarFeatureSet::kBody ? "body" : "world";
+}
+
+absl::StatusOr<CarFeatureSet> ParseCarFeatureSet(const std::string& name) {
+  if (name == "body") return CarFeatureSet::kBody;
+  if (name == "world") return CarFeatureSet::kWorld;
+  return absl::InvalidArgumentError(
+      absl::StrCat("unknown car feature set \"", name, "\" (body or world)"));
+}
+
+int CarFeatureDim(CarFeatureSet set) { return set == CarFeatureSet::kBody ? 3 : 5; }
+
+void MirrorCarFeatures(CarFeatureSet set, double* f) {
+  if (set == CarFeatureSet::kBody) {
+    f[1] = -f[1];
+  } else {
+    // Reflect about the car's axis: in world features, rotate to the body
+    // frame, mirror, rotate back. With (dx, dy) = p - g and heading (c, s):
+    //   body = R(-th) (g - p); mirrored body -> world with the same heading
+    // is the reflection of (p - g) about the heading line.
+    const double c = f[3], s = f[2];
+    const double px = f[0], py = f[1];
+    // Reflection matrix about direction (c, s): [[c2, s2], [s2, -c2]].
+    const double c2 = c * c - s * s, s2 = 2 * s * c;
+    f[0] = c2 * px + s2 * py;
+    f[1] = s2 * px - c2 * py;
+  }
+}
+
+std::vector<int> CarControllerSizes(CarFeatureSet set) {
+  return {CarFeatureDim(set), 64, 64, 64, 2};
+}
+
+std::vector<int> CarCostToGoSizes(CarFeatureSet set) {
+  return {CarFeatureDim(set), 64, 64, 2};
+}
+
+namespace {
+
+absl::StatusOr<CarFeatureSet> FeaturesOf(const MlpFile& file, const std::string& path) {
+  nlohmann::json meta = nlohmann::json::parse(file.metadata, nullptr, false);
+  if (meta.is_discarded() || !meta.is_object() || !meta.contains("features") ||
+      !meta["features"].is_string()) {
+    return absl::InvalidArgumentError(
+        absl::StrCat(path, ": metadata has no \"features\" string"));
+  }
+  absl::StatusOr<CarFeatureSet> set = ParseCarFeatureSet(meta["features"].get<std::string>());
+  if (!set.ok()) return absl::InvalidArgumentError(absl::StrCat(path, ": ", set.status().message()));
+  return set;
+}
+
+std::string WithFeatures(const std::string& metadata, CarFeatureSet set) {
+  nlohmann::json meta = nlohmann::json::parse(metadata.empty() ? "{}" : metadata, nullptr, false);
+  if (meta.is_discarded() || !meta.is_object()) meta = nlohmann::json::object();
+  meta["features"] = CarFeatureSetName(set);
+  return meta.dump();
+}
+
+}  // namespace
+
+absl::StatusOr<CarPffModels> LoadCarPffModels(const std::string& dir) {
+  const std::string cpath = absl::StrCat(dir, "/", kCarControllerFile);
+  const std::string jpath = absl::StrCat(dir, "/", kCarCostToGoFile);
+  absl::StatusOr<MlpFile> controller = LoadMlp(cpath, {kCarControllerKind, -1, 2});
+  if (!controller.ok()) return controller.status();
+  absl::StatusOr<MlpFile> cost_to_go = LoadMlp(jpath, {kCarCostToGoKind, -1, 2});
+  if (!cost_to_go.ok()) return cost_to_go.status();
+  absl::StatusOr<CarFeatureSet> cset = FeaturesOf(*controller, cpath);
+  if (!cset.ok()) return cset.status();
+  absl::StatusOr<CarFeatureSet> jset = FeaturesOf(*cost_to_go, jpath);
+  if (!jset.ok()) return jset.status();
+  if (*cset != *jset) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        dir, ": controller uses \"", CarFeatureSetName(*cset), "\" features, cost-to-go \"",
+        CarFeatureSetName(*jset), "\""));
+  }
+  const int dim = CarFeatureDim(*cset);
+  if (controller->net.input_dim() != dim) {
+    return absl::InvalidArgumentError(absl::StrCat(cpath, ": model takes ",
+                                                   controller->net.input_dim(),
+                                                   " inputs, its features have ", dim));
+  }
+  if (cost_to_go->net.input_dim() != dim) {
+    return absl::InvalidArgumentError(absl::StrCat(jpath, ": model takes ",
+                                                   cost_to_go->net.input_dim(),
+                                                   " inputs, its features have ", dim));
+  }
+  CarPffModels models;
+  models.features = *cset;
+  models.controller = std::move(controller->net);
+  models.cost_to_go = std::move(cost_to_go->net);
+  models.controller_metadata = controller->metadata;
+  models.cost_to_go_metadata = cost_to_go->metadata;
+  return models;
+}
+
+absl::Status SaveCarPffModels(const std::string& dir, const CarPffModels& models,
+                              const std::string& controller_metadata,
+                              const std::string& cost_to_go_metadata) {
+  const int dim = CarFeatureDim(models.features);
+  if (models.controller.input_dim() != dim || models.controller.output_dim() != 2 ||
+      models.cost_to_go.input_dim() != dim || models.cost_to_go.output_dim() != 2) {
+    return absl::InvalidArgumentError(
+        absl::StrCat(dir, ": models do not fit the \"", CarFeatureSetName(models.features),
+                     "\" features (", dim, " inputs, 2 outputs each)"));
+  }
+  MlpFile controller{kCarControllerKind, WithFeatures(controller_metadata, models.features),
+                     models.controller};
+  MlpFile cost_to_go{kCarCostToGoKind, WithFeatures(cost_to_go_metadata, models.features),
+                     models.cost_to_go};
+  if (absl::Status s = SaveMlp(absl::StrCat(dir, "/", kCarControllerFile), controller);
+      !s.ok()) {
+    return s;
+  }
+  return SaveMlp(absl::StrCat(dir, "/", kCarCostToGoFile), cost_to_go);
+}
+
+}  // namespace kinoplan

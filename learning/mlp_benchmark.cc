@@ -1,0 +1,157 @@
+// Speed of the networks of the learned car steering.
+//
+//   bazel run --config=bench //learning:mlp_benchmark
+//
+// Shapes are those of the shipped car models (learning/car_model.h):
+// the controller (features -> [omega, a]) and the cost-to-go (features -> J).
+// Each benchmark reports GFLOP/s (2 FLOPs per multiply-add of the dense
+// layers; activations, normalisation and bias adds not counted) and its
+// share of one core's peak: 16 double FLOP/cycle (AVX2/AVX-512 on this AMD
+// EPYC executes two 4-wide double FMAs per cycle) x the clock read from
+// /proc/cpuinfo ("cpu MHz").
+#include <fstream>
+#include <random>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "benchmark/benchmark.h"
+#include "learning/car_model.h"
+#include "learning/mlp.h"
+#include "learning/trainer.h"
+
+namespace kinoplan {
+namespace {
+
+double ClockGhz() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("cpu MHz", 0) == 0) {
+      return std::stod(line.substr(line.find(':') + 1)) / 1000.0;
+    }
+  }
+  return 0.0;
+}
+
+double PeakGflops() { return 16.0 * ClockGhz(); }
+
+void ReportFlops(benchmark::State& state, double flops_per_iteration) {
+  state.counters["GFLOP/s"] = benchmark::Counter(
+      flops_per_iteration * state.iterations() / 1e9, benchmark::Counter::kIsRate);
+  const double peak = PeakGflops();
+  if (peak > 0) {
+    state.counters["peak_share"] = benchmark::Counter(
+        flops_per_iteration * state.iterations() / 1e9 / peak, benchmark::Counter::kIsRate);
+  }
+  state.SetLabel("peak " + std::to_string(peak).substr(0, 5) + " GFLOP/s/core");
+}
+
+Mlp Net(const std::vector<int>& sizes) {
+  std::mt19937_64 rng(1);
+  return Mlp::Create(sizes, Activation::kTanh, &rng);
+}
+
+void BM_ControllerForward(benchmark::State& state) {
+  const Mlp net = Net(CarControllerSizes());
+  MlpWorkspace ws(net);
+  Eigen::VectorXd x = Eigen::VectorXd::Constant(net.input_dim(), 0.3), y(net.output_dim());
+  for (auto _ : state) {
+    net.Evaluate(x, &ws, y);
+    benchmark::DoNotOptimize(y.data());
+    x[0] += 1e-9;
+  }
+  ReportFlops(state, 2.0 * net.multiply_adds());
+}
+BENCHMARK(BM_ControllerForward);
+
+// One forward pass with the controller's Jacobian.
+void BM_ControllerForwardWithJacobian(benchmark::State& state) {
+  const Mlp net = Net(CarControllerSizes());
+  MlpWorkspace ws(net);
+  Eigen::VectorXd x = Eigen::VectorXd::Constant(net.input_dim(), 0.3), y(net.output_dim());
+  Eigen::MatrixXd J(net.output_dim(), net.input_dim());
+  for (auto _ : state) {
+    net.EvaluateWithJacobian(x, &ws, y, J);
+    benchmark::DoNotOptimize(J.data());
+  }
+}
+BENCHMARK(BM_ControllerForwardWithJacobian);
+
+// The batched cost-to-go over n candidate parents (one matrix product per layer).
+void BM_CostToGoBatch(benchmark::State& state) {
+  const Mlp net = Net(CarCostToGoSizes());
+  const int n = static_cast<int>(state.range(0));
+  MlpBatchWorkspace ws(net, n);
+  Eigen::MatrixXd X = Eigen::MatrixXd::Random(net.input_dim(), n), Y(net.output_dim(), n);
+  for (auto _ : state) {
+    net.EvaluateBatch(X, &ws, Y);
+    benchmark::DoNotOptimize(Y.data());
+  }
+  ReportFlops(state, 2.0 * net.multiply_adds() * n);
+}
+BENCHMARK(BM_CostToGoBatch)->Arg(1)->Arg(32)->Arg(256);
+
+// The same 32 candidates one at a time (what batching saves).
+void BM_CostToGoLoop32(benchmark::State& state) {
+  const Mlp net = Net(CarCostToGoSizes());
+  MlpWorkspace ws(net);
+  Eigen::MatrixXd X = Eigen::MatrixXd::Random(net.input_dim(), 32);
+  Eigen::VectorXd y(net.output_dim());
+  for (auto _ : state) {
+    for (int i = 0; i < 32; ++i) {
+      net.Evaluate(X.col(i), &ws, y);
+      benchmark::DoNotOptimize(y.data());
+    }
+  }
+  ReportFlops(state, 2.0 * net.multiply_adds() * 32);
+}
+BENCHMARK(BM_CostToGoLoop32);
+
+// float32 for comparison: the controller's layers as Eigen float matrices.
+void BM_ControllerForwardFloat32(benchmark::State& state) {
+  const Mlp net = Net(CarControllerSizes());
+  std::vector<Eigen::MatrixXf> W;
+  std::vector<Eigen::VectorXf> b;
+  for (const MlpLayer& l : net.layers()) {
+    W.push_back(l.weight.cast<float>());
+    b.push_back(l.bias.cast<float>());
+  }
+  Eigen::VectorXf a(net.max_width()), z(net.max_width());
+  for (auto _ : state) {
+    a.head(net.input_dim()).setConstant(0.3f);
+    Eigen::Index width = net.input_dim();
+    for (size_t l = 0; l < W.size(); ++l) {
+      z.head(W[l].rows()).noalias() = W[l] * a.head(width);
+      z.head(W[l].rows()) += b[l];
+      if (l + 1 < W.size()) z.head(W[l].rows()) = z.head(W[l].rows()).array().tanh();
+      width = W[l].rows();
+      std::swap(a, z);
+    }
+    benchmark::DoNotOptimize(a.data());
+  }
+  ReportFlops(state, 2.0 * net.multiply_adds());
+}
+BENCHMARK(BM_ControllerForwardFloat32);
+
+// One training epoch over 20,000 samples, by thread count (results are
+// bit-identical across thread counts; this measures what threads buy).
+void BM_TrainEpoch(benchmark::State& state) {
+  const int n = 20000;
+  TrainingData data;
+  data.inputs = Eigen::MatrixXd::Random(CarControllerSizes().front(), n);
+  data.targets = Eigen::MatrixXd::Random(2, n);
+  TrainerOptions options;
+  options.max_epochs = 1;
+  options.num_threads = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    Mlp net = Net(CarControllerSizes());
+    benchmark::DoNotOptimize(TrainMlp(data, options, &net).ok());
+  }
+  // Forward + two backward products per sample per layer.
+  ReportFlops(state, 6.0 * Net(CarControllerSizes()).multiply_adds() * n * 0.9);
+}
+BENCHMARK(BM_TrainEpoch)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace kinoplan
