@@ -1,0 +1,196 @@
+# planning/: the planning core (tree, samplers, neighbour index, edge checks)
+# and the planners built on it (FMT*PFF / kinodynamic FMT* as one loop,
+# Kino-RRT*), plus the independent solution check.
+package(default_visibility = ["//visibility:public"])
+
+cc_library(
+    name = "problem",
+    srcs = ["problem.cc"],
+    hdrs = ["problem.h"],
+    deps = [
+        "//collision:collision_checker",
+        "//dynamics:running_cost",
+        "//dynamics:system",
+        "//steering",
+        "//third_party:absl_status",
+        "//third_party:absl_strings",
+        "//third_party:eigen",
+    ],
+)
+
+cc_library(
+    name = "tree",
+    srcs = ["tree.cc"],
+    hdrs = ["tree.h"],
+    deps = [
+        "//base:check",
+        "//dynamics:system",
+        "//dynamics:trajectory",
+        "//steering",
+        "//third_party:eigen",
+    ],
+)
+
+cc_library(
+    name = "neighbor_index",
+    srcs = ["neighbor_index.cc"],
+    hdrs = ["neighbor_index.h"],
+    deps = [
+        "//base:check",
+        "//third_party:eigen",
+    ],
+)
+
+cc_library(
+    name = "sampler",
+    srcs = ["sampler.cc"],
+    hdrs = ["sampler.h"],
+    deps = [
+        ":problem",
+        "//base:check",
+        "//collision:collision_checker",
+        "//third_party:eigen",
+    ],
+)
+
+cc_library(
+    name = "connection_radius",
+    hdrs = ["connection_radius.h"],
+    deps = ["//base:check"],
+)
+
+cc_library(
+    name = "edge_checker",
+    srcs = ["edge_checker.cc"],
+    hdrs = ["edge_checker.h"],
+    deps = [
+        "//base:check",
+        "//collision:collision_checker",
+        "//dynamics:system",
+        "//dynamics:trajectory",
+        "//third_party:eigen",
+    ],
+)
+
+cc_library(
+    name = "goal_region",
+    srcs = ["goal_region.cc"],
+    hdrs = ["goal_region.h"],
+    deps = [
+        ":problem",
+        "//collision:collision_checker",
+        "//third_party:eigen",
+    ],
+)
+
+cc_library(
+    name = "planner",
+    srcs = ["planner.cc"],
+    hdrs = ["planner.h"],
+    deps = [
+        ":problem",
+        ":tree",
+        "//base:check",
+        "//dynamics:trajectory",
+        "//third_party:absl_status",
+        "//third_party:absl_strings",
+        "//third_party:eigen",
+    ],
+)
+
+cc_library(
+    name = "fmt_star",
+    srcs = ["fmt_star.cc"],
+    hdrs = ["fmt_star.h"],
+    deps = [
+        ":connection_radius",
+        ":edge_checker",
+        ":goal_region",
+        ":neighbor_index",
+        ":planner",
+        ":problem",
+        ":sampler",
+        "//base:check",
+        "//third_party:absl_status",
+        "//third_party:absl_strings",
+    ],
+)
+
+cc_library(
+    name = "kino_rrt_star",
+    srcs = ["kino_rrt_star.cc"],
+    hdrs = ["kino_rrt_star.h"],
+    deps = [
+        ":connection_radius",
+        ":edge_checker",
+        ":goal_region",
+        ":neighbor_index",
+        ":planner",
+        ":problem",
+        ":sampler",
+        "//base:check",
+        "//third_party:absl_status",
+        "//third_party:absl_strings",
+    ],
+)
+
+cc_library(
+    name = "solution_check",
+    srcs = ["solution_check.cc"],
+    hdrs = ["solution_check.h"],
+    deps = [
+        ":problem",
+        "//collision:collision_checker",
+        "//dynamics:integrator",
+        "//dynamics:trajectory",
+        "//third_party:absl_status",
+        "//third_party:absl_strings",
+    ],
+)
+
+# Everything in planning/, for callers that want one dependency.
+cc_library(
+    name = "planning",
+    deps = [
+        ":fmt_star",
+        ":kino_rrt_star",
+        ":planner",
+        ":problem",
+        ":solution_check",
+    ],
+)
+
+cc_library(
+    name = "test_problem",
+    testonly = True,
+    srcs = ["test_problem.cc"],
+    hdrs = ["test_problem.h"],
+    deps = [
+        ":problem",
+        "//base:check",
+        "//collision:collision_checker",
+        "//collision:scenario",
+        "//dynamics:double_integrator",
+        "//steering",
+        "//steering:double_integrator_steering",
+    ],
+)
+
+cc_test(
+    name = "planner_test",
+    size = "medium",
+    srcs = ["planner_test.cc"],
+    data = [
+        "//data:scenarios",
+        "testdata/di_enclosed.json",
+        "testdata/di_stop_at_goal.json",
+    ],
+    shard_count = 2,
+    deps = [
+        ":fmt_star",
+        ":kino_rrt_star",
+        ":solution_check",
+        ":test_problem",
+        "//third_party:gtest_main",
+    ],
+)

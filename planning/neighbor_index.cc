@@ -1,0 +1,99 @@
+#include "planning/neighbor_index.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "base/check.h"
+
+namespace kinoplan {
+
+NeighborIndex::NeighborIndex(const Eigen::Vector2d& min, const Eigen::Vector2d& max,
+                             double cell_size)
+    : min_(min), cell_(cell_size) {
+  KINOPLAN_CHECK(cell_size > 0 && std::isfinite(cell_size)) << cell_size;
+  KINOPLAN_CHECK((max.array() >= min.array()).all() && min.allFinite() && max.allFinite());
+  // Cap the grid at 2^20 cells: a tiny radius in a big workspace must not
+  // exhaust memory (cells just hold more points then).
+  const Eigen::Vector2d extent = max - min;
+  double cell = cell_size;
+  while ((std::floor(extent.x() / cell) + 1) * (std::floor(extent.y() / cell) + 1) >
+         (1 << 20)) {
+    cell *= 2;
+  }
+  cell_ = cell;
+  nx_ = static_cast<int>(std::floor(extent.x() / cell_)) + 1;
+  ny_ = static_cast<int>(std::floor(extent.y() / cell_)) + 1;
+  cells_.resize(static_cast<size_t>(nx_) * ny_);
+}
+
+int NeighborIndex::CellX(double x) const {
+  const double c = std::floor((x - min_.x()) / cell_);
+  return static_cast<int>(std::clamp(c, 0.0, static_cast<double>(nx_ - 1)));
+}
+
+int NeighborIndex::CellY(double y) const {
+  const double c = std::floor((y - min_.y()) / cell_);
+  return static_cast<int>(std::clamp(c, 0.0, static_cast<double>(ny_ - 1)));
+}
+
+void NeighborIndex::Insert(int id, const Eigen::Vector2d& position) {
+  KINOPLAN_CHECK(position.allFinite());
+  cells_[CellY(position.y()) * nx_ + CellX(position.x())].push_back({id, position});
+  ++count_;
+}
+
+void NeighborIndex::Radius(const Eigen::Vector2d& query, double r,
+                           std::vector<int>* out) const {
+  KINOPLAN_CHECK(out != nullptr && r >= 0);
+  out->clear();
+  const double r2 = r * r;
+  // Clamped cell ranges: points outside the box live in border cells, and
+  // clamping the query range the same way keeps them reachable.
+  const int x0 = CellX(query.x() - r), x1 = CellX(query.x() + r);
+  const int y0 = CellY(query.y() - r), y1 = CellY(query.y() + r);
+  for (int cy = y0; cy <= y1; ++cy) {
+    for (int cx = x0; cx <= x1; ++cx) {
+      for (const Item& it : Cell(cx, cy)) {
+        if ((it.p - query).squaredNorm() <= r2) out->push_back(it.id);
+      }
+    }
+  }
+  std::sort(out->begin(), out->end());
+}
+
+int NeighborIndex::Nearest(const Eigen::Vector2d& query) const {
+  if (count_ == 0) return -1;
+  const int qx = CellX(query.x()), qy = CellY(query.y());
+  double best2 = std::numeric_limits<double>::infinity();
+  int best = -1;
+  // Rings of cells around the query's cell. After scanning ring k, every
+  // unscanned point is at least (k * cell - offset) away, where offset is the
+  // query's distance into its own cell; stop when that exceeds the best.
+  const double fx = query.x() - (min_.x() + qx * cell_);
+  const double fy = query.y() - (min_.y() + qy * cell_);
+  const double offset = std::max({std::abs(fx), std::abs(fy), std::abs(cell_ - fx),
+                                  std::abs(cell_ - fy)});
+  const int max_ring = std::max(nx_, ny_);
+  for (int k = 0; k <= max_ring; ++k) {
+    for (int cy = qy - k; cy <= qy + k; ++cy) {
+      if (cy < 0 || cy >= ny_) continue;
+      const bool edge_row = (cy == qy - k || cy == qy + k);
+      for (int cx = qx - k; cx <= qx + k; cx += (edge_row || k == 0) ? 1 : 2 * k) {
+        if (cx < 0 || cx >= nx_) continue;
+        for (const Item& it : Cell(cx, cy)) {
+          const double d2 = (it.p - query).squaredNorm();
+          if (d2 < best2 || (d2 == best2 && it.id < best)) {
+            best2 = d2;
+            best = it.id;
+          }
+        }
+      }
+    }
+    const double bound = k * cell_ - offset;
+    if (best >= 0 && bound > 0 && bound * bound > best2) break;
+  }
+  return best;
+}
+
+}  // namespace kinoplan

@@ -1,0 +1,56 @@
+// Radius and nearest-neighbour queries on 2-D positions (the partial state):
+// a uniform grid over a bounding box, incremental inserts.
+//
+//   NeighborIndex index(workspace_min, workspace_max, /*cell_size=*/r);
+//   index.Insert(id, position);                // ids are the caller's (node or sample ids)
+//   std::vector<int> out;
+//   index.Radius(query, r, &out);              // every id with |p - query| <= r, ascending id
+//   int nearest = index.Nearest(query);        // -1 when empty
+//
+// Cost: a radius query visits the ceil(r / cell)-ring of cells around the
+// query's cell, so with cell = r it is the 3x3 block: O(points in the block),
+// independent of the total number of points. Positions outside the box are
+// clamped to its border cells (still found, just in a border cell).
+// Results are sorted by id so that planners iterate them deterministically.
+#ifndef KINOPLAN_PLANNING_NEIGHBOR_INDEX_H_
+#define KINOPLAN_PLANNING_NEIGHBOR_INDEX_H_
+
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace kinoplan {
+
+class NeighborIndex {
+ public:
+  // `cell_size` > 0; choose it about equal to the typical query radius.
+  NeighborIndex(const Eigen::Vector2d& min, const Eigen::Vector2d& max, double cell_size);
+
+  void Insert(int id, const Eigen::Vector2d& position);
+  int size() const { return count_; }
+
+  // Clears `out` and fills it with the ids within distance r (closed ball),
+  // sorted ascending.
+  void Radius(const Eigen::Vector2d& query, double r, std::vector<int>* out) const;
+  // The id of the nearest point (smallest id among ties); -1 when empty.
+  int Nearest(const Eigen::Vector2d& query) const;
+
+ private:
+  struct Item {
+    int id;
+    Eigen::Vector2d p;
+  };
+  int CellX(double x) const;
+  int CellY(double y) const;
+  const std::vector<Item>& Cell(int cx, int cy) const { return cells_[cy * nx_ + cx]; }
+
+  Eigen::Vector2d min_;
+  double cell_;
+  int nx_, ny_;
+  int count_ = 0;
+  std::vector<std::vector<Item>> cells_;
+};
+
+}  // namespace kinoplan
+
+#endif  // KINOPLAN_PLANNING_NEIGHBOR_INDEX_H_

@@ -1,0 +1,61 @@
+#include "planning/planner.h"
+
+#include <cmath>
+#include <utility>
+
+#include "absl/strings/str_cat.h"
+#include "base/check.h"
+
+namespace kinoplan {
+
+const char* PlannerStatusName(PlannerStatus status) {
+  switch (status) {
+    case PlannerStatus::kSolved:
+      return "solved";
+    case PlannerStatus::kNoSolution:
+      return "no_solution";
+    case PlannerStatus::kTimedOut:
+      return "timed_out";
+    case PlannerStatus::kInvalidInput:
+      return "invalid_input";
+  }
+  return "unknown";
+}
+
+absl::Status Termination::Validate() const {
+  if (!(time_limit_s > 0)) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("termination.time_limit_s: must be > 0, got ", time_limit_s));
+  }
+  return absl::OkStatus();
+}
+
+PlannerResult Planner::Solve(const PlanningProblem& problem, const Termination& termination) {
+  internal::Stopwatch watch;
+  PlannerResult result;
+  absl::Status s = problem.Validate();
+  if (s.ok()) s = termination.Validate();
+  if (s.ok()) s = ValidateFor(problem);
+  if (!s.ok()) {
+    result.status = PlannerStatus::kInvalidInput;
+    result.message = absl::StrCat(name(), ": ", s.message());
+    result.stats.total_s = watch.Seconds();
+    return result;
+  }
+  DoSolve(problem, termination, &result);
+  if (result.status == PlannerStatus::kSolved) {
+    KINOPLAN_CHECK(result.goal_node > 0 && result.goal_node < result.tree.size())
+        << result.goal_node;
+    result.solution = result.tree.PathTo(result.goal_node);
+    result.cost = result.tree.node(result.goal_node).cost;
+    KINOPLAN_CHECK(std::isfinite(result.cost));
+  } else {
+    result.goal_node = -1;
+    result.solution.clear();
+    result.cost = std::numeric_limits<double>::infinity();
+  }
+  result.stats.total_s = watch.Seconds();
+  return result;
+}
+
+}  // namespace kinoplan

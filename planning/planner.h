@@ -1,0 +1,148 @@
+// What every planner returns, and the interface they share.
+//
+//   FmtStar planner(FmtStarOptions::Pff());            // or KinoRrtStar, ...
+//   Termination stop;
+//   stop.time_limit_s = 2.0;
+//   PlannerResult r = planner.Solve(problem, stop);
+//   if (r.status == PlannerStatus::kSolved) {
+//     // r.solution: start -> goal, the dynamics/trajectory.h convention;
+//     // r.cost: its true cost (sum of the edges' true costs).
+//   }
+//   std::cout << r.message << " " << r.stats.segcost_s << "\n";
+//
+// Three kinds of failure (ARCHITECTURE.md): bad input -> kInvalidInput with
+// a message naming the field (nothing is planned); "nothing found within the
+// budget" -> kNoSolution (the search space is exhausted: e.g. the goal is
+// walled in) or kTimedOut (the time limit hit first); a broken invariant
+// aborts (KINOPLAN_CHECK).
+//
+// Solve() is non-virtual (Drake's NVI): it validates the problem, the
+// termination and the planner's options, runs DoSolve(), and extracts the
+// solution from the tree, so every planner gets the same checks and the same
+// extraction.
+#ifndef KINOPLAN_PLANNING_PLANNER_H_
+#define KINOPLAN_PLANNING_PLANNER_H_
+
+#include <chrono>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "absl/status/status.h"
+#include "dynamics/trajectory.h"
+#include "planning/problem.h"
+#include "planning/tree.h"
+
+namespace kinoplan {
+
+enum class PlannerStatus { kSolved, kNoSolution, kTimedOut, kInvalidInput };
+// "solved", "no_solution", "timed_out", "invalid_input".
+const char* PlannerStatusName(PlannerStatus status);
+
+// When to stop, besides the planner's own sample / iteration budget.
+struct Termination {
+  // Wall-clock budget in seconds (+inf: none). FMT* variants that run out of
+  // time return kTimedOut; Kino-RRT* returns its best solution so far.
+  double time_limit_s = std::numeric_limits<double>::infinity();
+
+  absl::Status Validate() const;
+};
+
+// Counters and wall time per phase. Timings are the only non-deterministic
+// fields of a PlannerResult (all *_s fields here, and AnytimeEntry::time_s).
+struct PlannerStats {
+  int64_t samples = 0;              // samples drawn (FMT*: n; Kino-RRT*: iterations)
+  int64_t segcost_evaluations = 0;  // single SegCost values (a batch of k counts k)
+  int64_t segcost_batches = 0;      // SegCostPartialBatch calls
+  int64_t steer_calls = 0;          // SteerPartial + SteerFull calls
+  int64_t steer_failures = 0;       // steering returned false
+  int64_t steer_rejected_error = 0; // ended farther than the tolerance from the target
+  int64_t neighbor_queries = 0;     // radius / nearest queries
+  int64_t edge_checks = 0;          // edges checked for collision and bounds
+  int64_t edges_in_collision = 0;   // edges rejected by the collision check
+  int64_t edges_out_of_bounds = 0;  // edges rejected by the system's state/control bounds
+  int64_t rewires = 0;              // Kino-RRT*: successful rewirings
+  int64_t goal_connections = 0;     // times the goal got a (better) parent
+  double segcost_s = 0.0;           // wall time in SegCost*
+  double steer_s = 0.0;             // ... in Steer*
+  double neighbor_s = 0.0;          // ... in neighbour queries
+  double collision_s = 0.0;         // ... in edge checks
+  double total_s = 0.0;             // whole Solve()
+};
+
+// One improvement of the best solution (Kino-RRT*'s anytime log; the FMT*
+// variants log their single solution).
+struct AnytimeEntry {
+  double time_s = 0.0;    // since the start of Solve() (a timing)
+  int64_t iteration = 0;  // iteration / expansion count at that moment (deterministic)
+  double cost = 0.0;      // true cost of the new best solution
+};
+
+struct PlannerResult {
+  PlannerStatus status = PlannerStatus::kInvalidInput;
+  std::string message;           // human-readable reason / summary
+  Trajectory solution;           // start -> goal when solved
+  double cost = std::numeric_limits<double>::infinity();  // true cost of `solution`
+  Tree tree;                     // the search tree (for pictures and tests)
+  int goal_node = -1;            // tree node of the goal when solved
+  std::vector<Eigen::Vector2d> samples;  // sampled positions (for pictures)
+  double radius = 0.0;           // connection radius (Kino-RRT*: the last one used)
+  std::vector<AnytimeEntry> anytime;
+  PlannerStats stats;
+
+  bool solved() const { return status == PlannerStatus::kSolved; }
+};
+
+class Planner {
+ public:
+  virtual ~Planner() = default;
+
+  // "fmt_pff", "fmt", "kino_rrt_star".
+  virtual std::string name() const = 0;
+
+  PlannerResult Solve(const PlanningProblem& problem, const Termination& termination);
+
+ private:
+  // Options valid and the problem meets the planner's needs (e.g. a full
+  // TPBVP); the message names the field or the missing capability.
+  virtual absl::Status ValidateFor(const PlanningProblem& problem) const = 0;
+  // Fills the tree, samples, radius, stats and anytime log; sets status,
+  // message and goal_node (the solution is extracted by Solve()).
+  virtual void DoSolve(const PlanningProblem& problem, const Termination& termination,
+                       PlannerResult* result) = 0;
+};
+
+namespace internal {
+
+// Wall-clock stopwatch for the per-phase timings.
+class Stopwatch {
+ public:
+  Stopwatch() : start_(std::chrono::steady_clock::now()) {}
+  double Seconds() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_;
+};
+
+// Adds the lifetime of the scope to *accumulator.
+class ScopedTimer {
+ public:
+  explicit ScopedTimer(double* accumulator) : accumulator_(accumulator) {}
+  ~ScopedTimer() { *accumulator_ += watch_.Seconds(); }
+  ScopedTimer(const ScopedTimer&) = delete;
+  ScopedTimer& operator=(const ScopedTimer&) = delete;
+
+ private:
+  double* accumulator_;
+  Stopwatch watch_;
+};
+
+}  // namespace internal
+}  // namespace kinoplan
+
+#endif  // KINOPLAN_PLANNING_PLANNER_H_

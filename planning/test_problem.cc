@@ -1,0 +1,48 @@
+#include "planning/test_problem.h"
+
+#include <utility>
+
+#include "base/check.h"
+#include "steering/double_integrator_steering.h"
+
+namespace kinoplan {
+
+std::unique_ptr<TestProblem> MakeTestProblem(const Scenario& scenario) {
+  KINOPLAN_CHECK(scenario.system == "double_integrator_2d") << scenario.system;
+  auto p = std::make_unique<TestProblem>();
+  p->scenario = scenario;
+  Bounds bounds = Bounds::Unbounded(4, 2);
+  if (scenario.velocity_limits) {
+    for (int i = 2; i < 4; ++i) {
+      bounds.state_lower[i] = (*scenario.velocity_limits)[0];
+      bounds.state_upper[i] = (*scenario.velocity_limits)[1];
+    }
+  }
+  for (size_t i = 0; i < scenario.control_limits.size() && i < 2; ++i) {
+    bounds.control_lower[i] = scenario.control_limits[i][0];
+    bounds.control_upper[i] = scenario.control_limits[i][1];
+  }
+  p->system = std::make_unique<DoubleIntegrator2D>(bounds);
+  RunningCost cost{scenario.time_weight, scenario.control_weight};
+  p->steering = std::make_unique<DoubleIntegrator2DSteering>(*p->system, cost);
+  p->planner_checker = std::make_unique<CollisionChecker>(scenario, 1e-4);
+  p->exact = std::make_unique<CollisionChecker>(scenario, 0.0);
+  PlanningProblem& pr = p->problem;
+  pr.system = p->system.get();
+  pr.steering = p->steering.get();
+  pr.collision = p->planner_checker.get();
+  pr.cost = cost;
+  pr.start = scenario.start;
+  pr.goal_position = scenario.goal_position;
+  pr.goal_tolerance = scenario.goal_tolerance;
+  if (scenario.goal_state) pr.goal_state = StateVector(*scenario.goal_state);
+  return p;
+}
+
+std::unique_ptr<TestProblem> LoadTestProblem(const std::string& path) {
+  absl::StatusOr<Scenario> s = LoadScenario(path);
+  KINOPLAN_CHECK(s.ok()) << s.status();
+  return MakeTestProblem(*s);
+}
+
+}  // namespace kinoplan
