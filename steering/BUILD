@@ -204,3 +204,74 @@ cc_test(
         "//third_party:ipopt",
     ],
 )
+
+cc_binary(
+    name = "ipopt_benchmark",
+    srcs = ["ipopt_benchmark.cc"],
+    deps = [
+        ":ipopt_collocation",
+        "//dynamics:kinematic_car",
+        "//third_party:benchmark_main",
+    ],
+)
+
+sh_test(
+    name = "ipopt_benchmark_smoke_test",
+    srcs = ["ipopt_benchmark_smoke_test.sh"],
+    data = [":ipopt_benchmark"],
+)
+
+# --- steer benchmark (disteer) ---
+# bazel run --config=bench //steering:steer_benchmark
+cc_binary(
+    name = "steer_benchmark",
+    srcs = ["steer_benchmark.cc"],
+    deps = [
+        ":double_integrator_pff",
+        ":double_integrator_steering",
+        ":double_integrator_tpbvp",
+        ":steering",
+        "//dynamics:double_integrator",
+        "//dynamics:running_cost",
+        "//third_party:benchmark_main",
+    ],
+)
+
+sh_test(
+    name = "steer_benchmark_smoke_test",
+    size = "small",
+    srcs = ["steer_benchmark_smoke_test.sh"],
+    args = ["$(location :steer_benchmark)"],
+    data = [":steer_benchmark"],
+)
+
+# --- learned PFF steering for the car (owner: learning) ---
+cc_library(
+    name = "learned_pff_steering",
+    srcs = ["learned_pff_steering.cc"],
+    hdrs = ["learned_pff_steering.h"],
+    deps = [
+        ":steering",
+        "//dynamics:integrator",
+        "//dynamics:kinematic_car",
+        "//dynamics:running_cost",
+        "//dynamics:trajectory",
+        "//learning:car_model",
+        "//learning:mlp",
+        "//third_party:absl_status",
+        "//third_party:absl_strings",
+        "//third_party:eigen",
+    ],
+)
+
+cc_test(
+    name = "learned_pff_steering_test",
+    size = "small",
+    srcs = ["learned_pff_steering_test.cc"],
+    deps = [
+        ":learned_pff_steering",
+        "//dynamics:kinematic_car",
+        "//dynamics:trajectory",
+        "//third_party:gtest_main",
+    ],
+)

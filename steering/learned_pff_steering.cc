@@ -1,0 +1,233 @@
+#include "steering/learned_pff_steering.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "absl/strings/str_cat.h"
+#include "dynamics/integrator.h"
+#include "dynamics/trajectory.h"
+
+namespace kinoplan {
+
+absl::Status LearnedPffSteeringOptions::Validate() const {
+  const auto bad = [](const char* field, const char* why) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("learned PFF steering options: ", field, " ", why));
+  };
+  if (!(control_step > 0) || !std::isfinite(control_step)) {
+    return bad("control_step", "must be finite and > 0");
+  }
+  if (substeps < 1) return bad("substeps", "must be >= 1");
+  if (!(max_duration >= control_step) || !std::isfinite(max_duration)) {
+    return bad("max_duration", "must be finite and >= control_step");
+  }
+  if (!(capture_radius >= 0)) return bad("capture_radius", "must be >= 0");
+  if (!(patience > 0)) return bad("patience", "must be > 0");
+  if (batch_capacity < 1) return bad("batch_capacity", "must be >= 1");
+  return absl::OkStatus();
+}
+
+absl::StatusOr<std::unique_ptr<LearnedPffSteering>> LearnedPffSteering::Create(
+    const KinematicCar& car, RunningCost cost, CarPffModels models,
+    LearnedPffSteeringOptions options) {
+  if (absl::Status s = options.Validate(); !s.ok()) return s;
+  if (absl::Status s = cost.Validate(car.control_dim()); !s.ok()) return s;
+  const int dim = CarFeatureDim(models.features);
+  if (models.controller.input_dim() != dim || models.controller.output_dim() != 2 ||
+      models.cost_to_go.input_dim() != dim || models.cost_to_go.output_dim() != 2) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "learned PFF steering: models do not fit the \"", CarFeatureSetName(models.features),
+        "\" features: controller ", models.controller.input_dim(), " -> ",
+        models.controller.output_dim(), ", cost-to-go ", models.cost_to_go.input_dim(),
+        " -> ", models.cost_to_go.output_dim(), ", expected ", dim, " -> 2"));
+  }
+  if (absl::Status s = models.controller.Validate(); !s.ok()) return s;
+  if (absl::Status s = models.cost_to_go.Validate(); !s.ok()) return s;
+  return std::unique_ptr<LearnedPffSteering>(
+      new LearnedPffSteering(car, std::move(cost), std::move(models), options));
+}
+
+LearnedPffSteering::LearnedPffSteering(const KinematicCar& car, RunningCost cost,
+                                       CarPffModels models, LearnedPffSteeringOptions options)
+    : car_(car),
+      cost_(std::move(cost)),
+      models_(std::move(models)),
+      options_(options),
+      max_substep_(options.control_step / options.substeps),
+      controller_ws_(models_.controller),
+      cost_ws_(models_.cost_to_go),
+      batch_ws_(models_.cost_to_go, options.batch_capacity),
+      features_(CarFeatureDim(models_.features)),
+      out_(2),
+      batch_features_(CarFeatureDim(models_.features), options.batch_capacity),
+      batch_out_(2, options.batch_capacity) {}
+
+Eigen::Vector2d LearnedPffSteering::PolicyControl(const StateVector& state,
+                                                  const Eigen::Vector2d& target) {
+  CarFeatures(models_.features, state.data(), target, features_.data());
+  models_.controller.Evaluate(features_, &controller_ws_, out_);
+  return out_;
+}
+
+ControlVector LearnedPffSteering::HeldControl(const StateVector& x, const Eigen::Vector2d& to,
+                                              double h) {
+  const Eigen::Vector2d raw = PolicyControl(x, to);
+  ControlVector u(2);
+  u << raw[0], raw[1];
+  const Bounds& b = car_.bounds();
+  // Keep v in [v_lo, v_hi] over the hold: v(t) = v + a t is linear in t.
+  const double v = x[KinematicCar::kV];
+  double a = u[KinematicCar::kAccel];
+  if (std::isfinite(b.state_upper[KinematicCar::kV])) {
+    a = std::min(a, (b.state_upper[KinematicCar::kV] - v) / h);
+  }
+  if (std::isfinite(b.state_lower[KinematicCar::kV])) {
+    a = std::max(a, (b.state_lower[KinematicCar::kV] - v) / h);
+  }
+  u[KinematicCar::kAccel] = a;
+  return car_.ClampControl(u);
+}
+
+StateVector LearnedPffSteering::Propagate(const StateVector& x, const ControlVector& u,
+                                          double h) const {
+  // The step count of Resimulate(system, traj, max_substep_).
+  const int steps = std::max(1, static_cast<int>(std::ceil(h / max_substep_ - 1e-9)));
+  return Rk4Integrate(car_, x, u, u, h, steps);
+}
+
+double LearnedPffSteering::DoSegCostPartial(const StateVector& from, const Eigen::Vector2d& to,
+                                            double* duration) {
+  CarFeatures(models_.features, from.data(), to, features_.data());
+  models_.cost_to_go.Evaluate(features_, &cost_ws_, out_);
+  if (duration != nullptr) *duration = std::max(0.0, out_[1]);
+  return std::max(0.0, out_[0]);
+}
+
+void LearnedPffSteering::DoSegCostPartialBatch(const Eigen::Ref<const Eigen::MatrixXd>& from,
+                                               const Eigen::Vector2d& to,
+                                               Eigen::Ref<Eigen::VectorXd> costs) {
+  const Eigen::Index n = from.cols();
+  const Eigen::Index cap = batch_ws_.capacity();
+  for (Eigen::Index lo = 0; lo < n; lo += cap) {
+    const Eigen::Index len = std::min(cap, n - lo);
+    for (Eigen::Index i = 0; i < len; ++i) {
+      CarFeatures(models_.features, from.col(lo + i).data(), to,
+                  batch_features_.col(i).data());
+    }
+    models_.cost_to_go.EvaluateBatch(batch_features_.leftCols(len), &batch_ws_,
+                                     batch_out_.leftCols(len));
+    costs.segment(lo, len) = batch_out_.row(0).head(len).transpose().cwiseMax(0.0);
+  }
+}
+
+bool LearnedPffSteering::DoSteerPartial(const StateVector& from, const Eigen::Vector2d& to,
+                                        Edge* edge) {
+  const double h = options_.control_step;
+  const auto error = [&](const StateVector& x) { return (car_.Position(x) - to).norm(); };
+
+  // Knots of the rollout: time, state, and the control held from there.
+  std::vector<double> t{0.0};
+  std::vector<StateVector> xs{from};
+  std::vector<ControlVector> us;
+  double best = error(from);
+  int best_k = 0;
+  for (int k = 0;; ++k) {
+    if (t[k] >= options_.max_duration - 1e-9) break;
+    const double t_next = (k + 1) * h;
+    const double hk = t_next - t[k];
+    us.push_back(HeldControl(xs[k], to, hk));
+    xs.push_back(Propagate(xs[k], us[k], hk));
+    t.push_back(t_next);
+    if (!xs.back().allFinite()) return false;
+    const double e = error(xs.back());
+    if (e < best) {
+      best = e;
+      best_k = k + 1;
+    } else if (best <= options_.capture_radius) {
+      break;  // passed the closest point
+    }
+    if (t_next - t[best_k] >= options_.patience) break;
+  }
+
+  // Refinement: the time of least error on the hold interval before or
+  // after the best knot.
+  int end_k = best_k;         // last full knot kept
+  double tail = 0.0;          // length of a partial interval after knot end_k
+  StateVector tail_state;
+  if (options_.refine_end) {
+    const auto search = [&](int k, double* tau, StateVector* x_end) {
+      // Golden section on (0, h] for the error after holding us[k] from xs[k].
+      const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+      double lo = 0.0, hi = t[k + 1] - t[k];
+      const auto f = [&](double s) {
+        const double len = (t[k] + s) - t[k];
+        return len > 0 ? error(Propagate(xs[k], us[k], len)) : error(xs[k]);
+      };
+      double a = hi - g * (hi - lo), b = lo + g * (hi - lo);
+      double fa = f(a), fb = f(b);
+      for (int it = 0; it < 40 && hi - lo > 1e-7; ++it) {
+        if (fa < fb) {
+          hi = b;
+          b = a;
+          fb = fa;
+          a = hi - g * (hi - lo);
+          fa = f(a);
+        } else {
+          lo = a;
+          a = b;
+          fa = fb;
+          b = lo + g * (hi - lo);
+          fb = f(b);
+        }
+      }
+      *tau = (t[k] + 0.5 * (lo + hi)) - t[k];
+      if (*tau <= 0) return std::numeric_limits<double>::infinity();
+      *x_end = Propagate(xs[k], us[k], *tau);
+      return error(*x_end);
+    };
+    double tau;
+    StateVector x_end;
+    if (best_k >= 1) {
+      const double e = search(best_k - 1, &tau, &x_end);
+      if (e < best) {
+        best = e;
+        end_k = best_k - 1;
+        tail = tau;
+        tail_state = x_end;
+      }
+    }
+    if (best_k < static_cast<int>(us.size())) {
+      const double e = search(best_k, &tau, &x_end);
+      if (e < best) {
+        best = e;
+        end_k = best_k;
+        tail = tau;
+        tail_state = x_end;
+      }
+    }
+  }
+
+  // The trajectory under the convention: a duplicated sample where the held
+  // control changes.
+  Trajectory& tr = edge->trajectory;
+  tr.clear();
+  const bool has_tail = tail > 0;
+  for (int k = 0; k <= end_k; ++k) {
+    if (k > 0) tr.Append(t[k], xs[k], us[k - 1]);
+    const bool continues = k < end_k || has_tail;
+    if (continues && (k == 0 || us[k] != us[k - 1])) {
+      tr.Append(t[k], xs[k], us[k]);
+    } else if (k == 0) {
+      tr.Append(t[0], xs[0], us.empty() ? ControlVector::Zero(2) : us[0]);
+    }
+  }
+  if (has_tail) tr.Append(t[end_k] + tail, tail_state, us[end_k]);
+  edge->end_state = tr.x.back();
+  edge->cost = TrajectoryCost(cost_, tr);
+  edge->duration = tr.t.back();
+  edge->end_error = error(edge->end_state);
+  return true;
+}
+
+}  // namespace kinoplan

@@ -1,0 +1,119 @@
+// Learned PFF steering for the kinematic car: a neural controller rolled out
+// with RK4 (SteerPartial) and a neural cost-to-go (SegCostPartial).
+//
+//   KinematicCar car(bounds);                          // the scenario's limits
+//   absl::StatusOr<CarPffModels> models = LoadCarPffModels("models/car");
+//   absl::StatusOr<std::unique_ptr<LearnedPffSteering>> steer =
+//       LearnedPffSteering::Create(car, cost, *models);
+//   Edge edge;
+//   (*steer)->SteerPartial(x0, target, &edge);   // edge.cost: true integral
+//   double J = (*steer)->SegCostPartial(x0, target);   // network estimate
+//
+// ## SteerPartial: the rollout
+// The controller u = pi(features(x, target)) (learning/car_model.h) is
+// sampled every `control_step` seconds and held constant over the step
+// (zero-order hold); the state is integrated with `substeps` RK4 steps per
+// control step. Controls are clamped to the system's control bounds, and the
+// acceleration further to [(v_lo - v)/h, (v_hi - v)/h] so that the speed (linear
+// in t under the hold) stays within the speed bounds over the whole step.
+// The rollout stops
+//  - when the position error to the target grows again after having come
+//    within `capture_radius` (the car passed its closest point), or
+//  - after `patience` seconds without a new least error, or at `max_duration`;
+// and the edge is cut at the knot of least error. With `refine_end` the last
+// hold interval is then shortened (or the next one started) to the time of
+// least error, found by a golden-section search on that interval.
+//
+// The trajectory follows dynamics/trajectory.h exactly: samples at every
+// control step, a duplicated sample (same t and x) where the held control
+// changes, so that Resimulate(car, edge.trajectory, control_step / substeps)
+// reproduces the states (the same RK4 steps; within 1e-9), and
+// TrajectoryCost(cost, edge.trajectory) == edge.cost, the true cost. The
+// heading is left unwrapped along the trajectory (so edges concatenate).
+// end_error = |position(end_state) - target|: the steering is inexact
+// (partial_is_exact() is false) and offers no full-state steering.
+//
+// ## SegCostPartial
+// max(0, J) of the cost-to-go network (an estimate of the optimal cost);
+// `duration` gets its time-to-go output. The batched form evaluates the
+// network once per block of `batch_capacity` candidates.
+#ifndef KINOPLAN_STEERING_LEARNED_PFF_STEERING_H_
+#define KINOPLAN_STEERING_LEARNED_PFF_STEERING_H_
+
+#include <memory>
+
+#include <Eigen/Core>
+
+#include "absl/status/status.h"
+#include "absl/status/statusor.h"
+#include "dynamics/kinematic_car.h"
+#include "dynamics/running_cost.h"
+#include "learning/car_model.h"
+#include "learning/mlp.h"
+#include "steering/steering.h"
+
+namespace kinoplan {
+
+struct LearnedPffSteeringOptions {
+  double control_step = 0.05;   // zero-order-hold period of the controller [s]
+  int substeps = 5;             // RK4 steps per control step
+  double max_duration = 15.0;   // time cap of a rollout [s]
+  double capture_radius = 0.5;  // within this error, stop as soon as the error grows [m]
+  double patience = 3.0;        // stop after this long without a new least error [s]
+  bool refine_end = true;       // cut the last interval at the time of least error
+  int batch_capacity = 64;      // candidates per batched cost-to-go product
+
+  absl::Status Validate() const;
+};
+
+class LearnedPffSteering final : public Steering {
+ public:
+  // `car` must outlive the steering. InvalidArgument on bad options, a cost
+  // of the wrong dimension, or models that do not fit the car's features.
+  static absl::StatusOr<std::unique_ptr<LearnedPffSteering>> Create(
+      const KinematicCar& car, RunningCost cost, CarPffModels models,
+      LearnedPffSteeringOptions options = {});
+
+  const System& system() const override { return car_; }
+  const RunningCost& running_cost() const override { return cost_; }
+  bool partial_is_exact() const override { return false; }
+  bool supports_full() const override { return false; }
+
+  const CarPffModels& models() const { return models_; }
+  const LearnedPffSteeringOptions& options() const { return options_; }
+
+  // The controller's (unclamped) control at `state` for `target`.
+  Eigen::Vector2d PolicyControl(const StateVector& state, const Eigen::Vector2d& target);
+
+ private:
+  LearnedPffSteering(const KinematicCar& car, RunningCost cost, CarPffModels models,
+                     LearnedPffSteeringOptions options);
+
+  double DoSegCostPartial(const StateVector& from, const Eigen::Vector2d& to,
+                          double* duration) override;
+  void DoSegCostPartialBatch(const Eigen::Ref<const Eigen::MatrixXd>& from,
+                             const Eigen::Vector2d& to,
+                             Eigen::Ref<Eigen::VectorXd> costs) override;
+  bool DoSteerPartial(const StateVector& from, const Eigen::Vector2d& to, Edge* edge) override;
+
+  // The bounded, held control at `x` for one step of length h.
+  ControlVector HeldControl(const StateVector& x, const Eigen::Vector2d& to, double h);
+  // Integrates the hold u over [0, h] in ceil(h / max_substep) RK4 steps (as Resimulate).
+  StateVector Propagate(const StateVector& x, const ControlVector& u, double h) const;
+
+  const KinematicCar& car_;
+  RunningCost cost_;
+  CarPffModels models_;
+  LearnedPffSteeringOptions options_;
+  double max_substep_;
+  // Scratch.
+  MlpWorkspace controller_ws_;
+  MlpWorkspace cost_ws_;
+  MlpBatchWorkspace batch_ws_;
+  Eigen::VectorXd features_, out_;
+  Eigen::MatrixXd batch_features_, batch_out_;
+};
+
+}  // namespace kinoplan
+
+#endif  // KINOPLAN_STEERING_LEARNED_PFF_STEERING_H_

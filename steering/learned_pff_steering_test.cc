@@ -1,0 +1,171 @@
+#include "steering/learned_pff_steering.h"
+
+#include <cmath>
+#include <random>
+
+#include "dynamics/kinematic_car.h"
+#include "dynamics/trajectory.h"
+#include "gtest/gtest.h"
+
+namespace kinoplan {
+namespace {
+
+// Random (untrained) networks: the rollout's contract must hold for any
+// controller, good or bad.
+CarPffModels RandomModels(uint64_t seed, double output_scale) {
+  std::mt19937_64 rng(seed);
+  CarPffModels m;
+  m.features = CarFeatureSet::kBody;
+  m.controller = Mlp::Create({3, 16, 16, 2}, Activation::kTanh, &rng);
+  m.cost_to_go = Mlp::Create({3, 16, 2}, Activation::kTanh, &rng);
+  EXPECT_TRUE(m.controller
+                  .SetNormalization(Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(2.0),
+                                    Eigen::Vector2d::Zero(),
+                                    Eigen::Vector2d::Constant(output_scale))
+                  .ok());
+  return m;
+}
+
+RunningCost Cost() {
+  ControlVector r(2);
+  r << 1.0, 2.0;
+  return RunningCost{1.5, r};
+}
+
+StateVector State(double x, double y, double th, double v) {
+  StateVector s(4);
+  s << x, y, th, v;
+  return s;
+}
+
+class LearnedSteeringContractTest : public ::testing::TestWithParam<uint64_t> {};
+
+TEST_P(LearnedSteeringContractTest, TrajectoryIsDynamicallyConsistentCostIsItsIntegral) {
+  Bounds bounds = KinematicCar::DefaultBounds();
+  bounds.state_lower[KinematicCar::kV] = -1.0;  // a scenario's tighter speed limits
+  bounds.state_upper[KinematicCar::kV] = 1.5;
+  bounds.control_lower << -1.0, -1.5;
+  bounds.control_upper << 1.0, 1.5;
+  KinematicCar car(bounds);
+  LearnedPffSteeringOptions options;
+  options.max_duration = 6.0;
+  auto steer = LearnedPffSteering::Create(car, Cost(), RandomModels(GetParam(), 5.0), options);
+  ASSERT_TRUE(steer.ok()) << steer.status();
+  std::mt19937_64 rng(GetParam());
+  std::uniform_real_distribution<double> u(-3, 3);
+  for (int trial = 0; trial < 10; ++trial) {
+    const StateVector from = State(u(rng), u(rng), u(rng), u(rng) / 3.0);
+    const Eigen::Vector2d to(u(rng), u(rng));
+    Edge edge;
+    ASSERT_TRUE((*steer)->SteerPartial(from, to, &edge));
+    const Trajectory& tr = edge.trajectory;
+    ASSERT_TRUE(ValidateTrajectory(car, tr).ok()) << ValidateTrajectory(car, tr);
+    EXPECT_EQ(tr.t.front(), 0.0);
+    EXPECT_TRUE(tr.x.front() == from);
+    EXPECT_TRUE(tr.x.back() == edge.end_state);
+    EXPECT_EQ(edge.duration, tr.t.back());
+    EXPECT_LE(edge.duration, options.max_duration + 1e-9);
+    EXPECT_NEAR(edge.end_error, (car.Position(edge.end_state) - to).norm(), 1e-15);
+    // Re-simulated with the trajectory's own controls: the same states.
+    const std::vector<StateVector> xs =
+        Resimulate(car, tr, options.control_step / options.substeps);
+    for (int i = 0; i < tr.size(); ++i) {
+      EXPECT_LT((xs[i] - tr.x[i]).cwiseAbs().maxCoeff(), 1e-9) << i;
+    }
+    // A much finer re-simulation agrees to RK4 accuracy.
+    const std::vector<StateVector> fine = Resimulate(car, tr, 1e-3);
+    EXPECT_LT((fine.back() - tr.x.back()).cwiseAbs().maxCoeff(), 1e-6);
+    // The reported cost is the integral of the running cost along it, by
+    // an independent midpoint rule on the piecewise-constant controls.
+    double numeric = 0.0;
+    for (int i = 0; i + 1 < tr.size(); ++i) {
+      const double h = tr.t[i + 1] - tr.t[i];
+      if (h > 0) {
+        EXPECT_TRUE(tr.u[i] == tr.u[i + 1]) << "zero-order hold";
+        numeric += h * Cost().Rate(tr.u[i]);
+      }
+    }
+    EXPECT_NEAR(edge.cost, numeric, 1e-12 * (1 + numeric));
+    EXPECT_NEAR(edge.cost, TrajectoryCost(Cost(), tr), 1e-12 * (1 + numeric));
+    // Controls and speed within the scenario's limits.
+    for (int i = 0; i < tr.size(); ++i) {
+      EXPECT_TRUE(car.ControlWithinBounds(tr.u[i], 1e-12)) << tr.u[i].transpose();
+      if (i > 0 || std::abs(from[3]) <= 1.0) {
+        EXPECT_GE(tr.x[i][3], -1.0 - 1e-9);
+        EXPECT_LE(tr.x[i][3], 1.5 + 1e-9);
+      }
+    }
+    // The end is the least error along the knots.
+    for (int i = 0; i < tr.size(); ++i) {
+      EXPECT_GE((car.Position(tr.x[i]) - to).norm(), edge.end_error - 1e-12);
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, LearnedSteeringContractTest, ::testing::Values(1, 2, 3));
+
+TEST(LearnedSteeringTest, ReportsInexactAndNoFullSteering) {
+  KinematicCar car;
+  auto steer = LearnedPffSteering::Create(car, Cost(), RandomModels(4, 1.0));
+  ASSERT_TRUE(steer.ok());
+  EXPECT_FALSE((*steer)->partial_is_exact());
+  EXPECT_FALSE((*steer)->supports_full());
+}
+
+TEST(LearnedSteeringTest, BatchedCostToGoEqualsSingleEvaluations) {
+  KinematicCar car;
+  LearnedPffSteeringOptions options;
+  options.batch_capacity = 7;  // forces several blocks
+  auto steer = LearnedPffSteering::Create(car, Cost(), RandomModels(5, 1.0), options);
+  ASSERT_TRUE(steer.ok());
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-3, 3);
+  Eigen::MatrixXd from(4, 30);
+  for (Eigen::Index i = 0; i < from.size(); ++i) from(i) = u(rng);
+  const Eigen::Vector2d to(0.5, -1);
+  Eigen::VectorXd costs(30);
+  (*steer)->SegCostPartialBatch(from, to, costs);
+  for (int i = 0; i < 30; ++i) {
+    StateVector x = from.col(i);
+    double T;
+    const double c = (*steer)->SegCostPartial(x, to, &T);
+    EXPECT_NEAR(costs[i], c, 1e-12);
+    EXPECT_GE(c, 0.0);
+    EXPECT_GE(T, 0.0);
+  }
+}
+
+TEST(LearnedSteeringTest, CostToGoIsInvariantUnderRigidMotions) {
+  // Body-frame features: translating and rotating start and target together
+  // leaves the features, hence the cost-to-go and the controls, unchanged.
+  KinematicCar car;
+  auto steer = LearnedPffSteering::Create(car, Cost(), RandomModels(6, 1.0));
+  ASSERT_TRUE(steer.ok());
+  const StateVector a = State(1.0, 2.0, 0.3, 0.7);
+  const Eigen::Vector2d ta(-1.0, 0.5);
+  const double phi = 1.1, c = std::cos(phi), s = std::sin(phi);
+  const Eigen::Vector2d shift(4.0, -3.0);
+  const auto move = [&](const Eigen::Vector2d& p) -> Eigen::Vector2d {
+    return Eigen::Vector2d(c * p[0] - s * p[1], s * p[0] + c * p[1]) + shift;
+  };
+  const Eigen::Vector2d pb = move(Eigen::Vector2d(a[0], a[1]));
+  const StateVector b = State(pb[0], pb[1], a[2] + phi, a[3]);
+  EXPECT_NEAR((*steer)->SegCostPartial(a, ta), (*steer)->SegCostPartial(b, move(ta)), 1e-12);
+  EXPECT_LT(((*steer)->PolicyControl(a, ta) - (*steer)->PolicyControl(b, move(ta)))
+                .cwiseAbs()
+                .maxCoeff(),
+            1e-12);
+}
+
+TEST(LearnedSteeringTest, RefusesModelsThatDoNotFit) {
+  KinematicCar car;
+  CarPffModels m = RandomModels(7, 1.0);
+  m.features = CarFeatureSet::kWorld;  // 5 inputs expected, nets take 3
+  EXPECT_FALSE(LearnedPffSteering::Create(car, Cost(), m).ok());
+  LearnedPffSteeringOptions bad;
+  bad.substeps = 0;
+  EXPECT_FALSE(LearnedPffSteering::Create(car, Cost(), RandomModels(7, 1.0), bad).ok());
+}
+
+}  // namespace
+}  // namespace kinoplan
