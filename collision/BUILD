@@ -50,6 +50,16 @@ cc_library(
     ],
 )
 
+# Everything in collision/, for callers that want one dependency.
+cc_library(
+    name = "collision",
+    deps = [
+        ":collision_checker",
+        ":geometry",
+        ":scenario",
+    ],
+)
+
 cc_test(
     name = "collision_checker_test",
     size = "small",

@@ -5,6 +5,7 @@
 //   checker.PointFree({1, 1});                    // true
 //   checker.SegmentFree({1, 1}, {6, 6});          // false: crosses the circle at (4, 4)
 //   checker.PathFree(positions);                  // each consecutive pair as a segment
+//   checker.StatesFree(trajectory.x);             // the same on full states' positions
 //   double d = checker.Clearance({1, 1});         // signed distance, > 0 when free
 //
 // The robot is a disc of radius robot_radius, its centre is the position
@@ -31,6 +32,7 @@
 #ifndef KINOPLAN_COLLISION_COLLISION_CHECKER_H_
 #define KINOPLAN_COLLISION_COLLISION_CHECKER_H_
 
+#include <iterator>
 #include <vector>
 
 #include "Eigen/Core"
@@ -56,6 +58,25 @@ class CollisionChecker {
   // A polyline: true when each consecutive pair is a free segment. A single
   // point is PointFree; an empty path is free (there is nothing to check).
   bool PathFree(absl::Span<const Eigen::Vector2d> points) const;
+
+  // The same for a sequence of full states (e.g. Trajectory::x, any range
+  // of Eigen vectors with size >= 2 whose first two components are the
+  // position): consecutive positions as segments, as PathFree. The segments
+  // are chords of the true curve: sample edges densely enough for that.
+  template <typename StateRange>
+  bool StatesFree(const StateRange& states) const {
+    const auto n = std::size(states);
+    if (n == 0) return true;
+    auto it = std::begin(states);
+    Eigen::Vector2d prev((*it)[0], (*it)[1]);
+    if (n == 1) return PointFree(prev);
+    for (++it; it != std::end(states); ++it) {
+      const Eigen::Vector2d next((*it)[0], (*it)[1]);
+      if (!SegmentFree(prev, next)) return false;
+      prev = next;
+    }
+    return true;
+  }
 
   // Signed distance from `p` to the nearest inflated obstacle or workspace
   // boundary: > 0 when free (then it is the exact Euclidean distance to the

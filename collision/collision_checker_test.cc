@@ -207,6 +207,27 @@ TEST(CollisionCheckerTest, PathFree) {
   EXPECT_FALSE(c.PathFree(tangent));
 }
 
+TEST(CollisionCheckerTest, StatesFreeChecksThePositionsOfFullStates) {
+  const CollisionChecker c(World({MakeCircle(V(5, 5), 1)}));
+  using State = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, 8, 1>;
+  auto state = [](double x, double y) {
+    State s(4);
+    s << x, y, 100, -100;  // the velocity part must be ignored
+    return s;
+  };
+  EXPECT_TRUE(c.StatesFree(std::vector<State>{}));
+  EXPECT_TRUE(c.StatesFree(std::vector<State>{state(1, 1)}));
+  EXPECT_FALSE(c.StatesFree(std::vector<State>{state(5, 5)}));
+  EXPECT_TRUE(c.StatesFree(std::vector<State>{state(3, 3), state(7, 3), state(7, 7)}));
+  EXPECT_FALSE(c.StatesFree(std::vector<State>{state(3, 3), state(7, 3), state(3, 7)}));
+  std::vector<Eigen::VectorXd> dynamic = {Eigen::Vector4d(2, 2, 0, 0), Eigen::Vector4d(2, 6, 0, 0),
+                                          Eigen::Vector4d(8, 6, 0, 0)};
+  EXPECT_FALSE(c.StatesFree(dynamic));  // tangent on the second segment
+  dynamic[2].y() = 6 + 1e-9;
+  dynamic[1].y() = 6 + 1e-9;
+  EXPECT_TRUE(c.StatesFree(dynamic));
+}
+
 // Dense sampling with Clearance as an independent oracle: Clearance is
 // 1-Lipschitz, so with samples h apart the true minimum over the segment is
 // within h / 2 of the sampled one. Where the oracle is conclusive,
