@@ -107,8 +107,7 @@ class IpoptCollocationImpl {
     o->SetIntegerValue("max_iter", options_.max_iterations);
     o->SetNumericValue("max_cpu_time", options_.max_cpu_seconds);
     o->SetStringValue("hessian_approximation", d2f_ ? "exact" : "limited-memory");
-    o->SetStringValue("mu_strategy", "adaptive");
-    // "" skips the options file: an ipopt.opt in the working directory
+        // "" skips the options file: an ipopt.opt in the working directory
     // would otherwise override these settings.
     const Ipopt::ApplicationReturnStatus s = app_->Initialize("");
     KINOPLAN_CHECK(s == Ipopt::Solve_Succeeded) << "Ipopt initialisation failed: " << s;
@@ -348,8 +347,11 @@ class IpoptCollocationImpl {
     tr_.VariableBounds(p, options_.tf_min, options_.tf_max, lower.data(), upper.data());
     tr_.Pack(g, start.data());
     for (int i = 0; i < nv; ++i) start[i] = std::clamp(start[i], lower[i], upper[i]);
-    Ipopt::SmartPtr<CollocationNlp> nlp =
-        new CollocationNlp(tr_, std::move(lower), std::move(upper), std::move(start));
+    // A fresh TNLP and OptimizeTNLP every time (not ReOptimizeTNLP, which
+    // carries state such as MUMPS's pivot tolerance from one solve to the
+    // next): a solve's result depends on its problem and guess only.
+    Ipopt::SmartPtr<CollocationNlp> nlp = new CollocationNlp(tr_);
+    nlp->Reset(lower, upper, start);
     const Ipopt::ApplicationReturnStatus status = app_->OptimizeTNLP(nlp);
     CollocationAttempt a;
     a.guess = g.name;

@@ -293,9 +293,18 @@ void HermiteSimpsonTranscription::Pack(const CollocationGuess& guess, double* z)
 
 // --- CollocationNlp -------------------------------------------------------------
 
-CollocationNlp::CollocationNlp(const HermiteSimpsonTranscription& tr, std::vector<double> lower,
-                               std::vector<double> upper, std::vector<double> start)
-    : tr_(tr), lower_(std::move(lower)), upper_(std::move(upper)), start_(std::move(start)) {}
+CollocationNlp::CollocationNlp(const HermiteSimpsonTranscription& tr) : tr_(tr) {}
+
+void CollocationNlp::Reset(const std::vector<double>& lower, const std::vector<double>& upper,
+                           const std::vector<double>& start) {
+  KINOPLAN_CHECK(static_cast<int>(lower.size()) == tr_.num_variables() &&
+                 lower.size() == upper.size() && lower.size() == start.size());
+  lower_ = lower;
+  upper_ = upper;
+  start_ = start;
+  solution_.clear();
+  objective_ = 0.0;
+}
 
 bool CollocationNlp::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
                                   Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) {

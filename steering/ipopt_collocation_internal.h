@@ -90,8 +90,11 @@ class HermiteSimpsonTranscription {
 // The Ipopt view of one problem from one starting point.
 class CollocationNlp final : public Ipopt::TNLP {
  public:
-  CollocationNlp(const HermiteSimpsonTranscription& tr, std::vector<double> lower,
-                 std::vector<double> upper, std::vector<double> start);
+  explicit CollocationNlp(const HermiteSimpsonTranscription& tr);
+  // The next solve's variable bounds and starting point (Ipopt's
+  // ReOptimizeTNLP needs the same TNLP object for every solve).
+  void Reset(const std::vector<double>& lower, const std::vector<double>& upper,
+             const std::vector<double>& start);
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
                     Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override;

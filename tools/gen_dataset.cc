@@ -1,0 +1,511 @@
+// gen_dataset: optimal PFF trajectories of the kinematic car, solved with
+// Ipopt collocation, written as a kinoplan dataset (learning/dataset.h).
+//
+//   bazel run -c opt //tools:gen_dataset -- --system=kinematic_car --count=10400 --seed=1
+//       --out=/work/artifacts/car_pff_10400.kpds
+//   ... --resume                 continue an interrupted run (FILE.partial)
+//   ... --shard=2/8              only shard 2 of 8 (merge with //tools:merge_dataset)
+//
+// Trajectory i (0 <= i < count) starts at a state drawn uniformly from the
+// ranges (--x_range, --y_range, --theta_range, --v_range) with a generator
+// seeded from (seed, i) alone, and ends at the origin (PFF: heading, speed
+// and final time free). So the file is the same for any --workers, and
+// shards and resumed runs reproduce the uninterrupted file byte for byte.
+// Failed solves (Ipopt not converged, re-integrated end error or bound
+// excursion too large) are counted by reason and not written.
+//
+// Parallelism: --workers processes (default: every core), forked before any
+// Ipopt call; MUMPS is not thread-safe. Worker w solves the pending indices
+// j with j % workers == w and streams encoded records through a pipe; the
+// parent writes them in index order.
+//
+// stderr: a progress line about every --progress_s seconds (done, rate,
+// ETA, failures). stdout: one JSON object as the last line, with written,
+// failures, failures_by_reason, wall_s, ...
+// Exit: 0 done, 1 I/O or worker failure, 2 bad flags, 3 nothing solved.
+#include <malloc.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "absl/flags/flag.h"
+#include "absl/flags/parse.h"
+#include "absl/flags/usage.h"
+#include "absl/strings/ascii.h"
+#include "absl/strings/numbers.h"
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+#include "absl/strings/str_split.h"
+#include "dynamics/kinematic_car.h"
+#include "dynamics/running_cost.h"
+#include "learning/dataset.h"
+#include "steering/ipopt_collocation.h"
+
+ABSL_FLAG(std::string, system, "kinematic_car", "System: only kinematic_car");
+ABSL_FLAG(int64_t, count, 10400, "Trajectories in the whole set (attempted)");
+ABSL_FLAG(uint64_t, seed, 1, "Seed of the set; trajectory i's start derives from (seed, i)");
+ABSL_FLAG(std::string, out, "", "Output dataset file (written as FILE.partial, then renamed)");
+ABSL_FLAG(std::string, x_range, "-4,4", "Initial x range lo,hi [m]");
+ABSL_FLAG(std::string, y_range, "-4,4", "Initial y range lo,hi [m]");
+ABSL_FLAG(std::string, theta_range, "-pi,pi", "Initial heading range lo,hi [rad] ('pi' allowed)");
+ABSL_FLAG(std::string, v_range, "-2,2", "Initial speed range lo,hi [m/s]");
+ABSL_FLAG(double, time_weight, 1.0, "Running cost w_t in w_t + r_w w^2 + r_a a^2");
+ABSL_FLAG(std::string, control_weight, "1,1", "Running cost r_w,r_a");
+ABSL_FLAG(int, intervals, 20, "Hermite-Simpson intervals N");
+ABSL_FLAG(double, tf_max, 20.0, "Upper bound of the final time [s]");
+ABSL_FLAG(double, max_end_error, 1e-4, "Accepted re-integrated final-position error [m]");
+ABSL_FLAG(int, workers, 0, "Worker processes (0: one per online core)");
+ABSL_FLAG(bool, resume, false, "Continue FILE.partial of an interrupted run");
+ABSL_FLAG(std::string, shard, "0/1", "i/n: generate only shard i of n (index range)");
+ABSL_FLAG(double, progress_s, 1.0, "Seconds between progress lines on stderr (0: none)");
+ABSL_FLAG(int64_t, debug_abort_after, -1,
+          "Testing only: after this many records, write half of the next one and _exit(9)");
+
+namespace kinoplan {
+namespace {
+
+constexpr int kExitIo = 1, kExitUsage = 2, kExitNothingSolved = 3;
+
+[[noreturn]] void Usage(const std::string& message) {
+  std::cerr << "gen_dataset: " << message << "\n";
+  std::exit(kExitUsage);
+}
+
+std::string ResolvePath(const std::string& path) {
+  const char* wd = std::getenv("BUILD_WORKING_DIRECTORY");
+  if (path.empty() || path[0] == '/' || wd == nullptr) return path;
+  return std::string(wd) + "/" + path;
+}
+
+bool ParseNumber(absl::string_view s, double* v) {
+  s = absl::StripAsciiWhitespace(s);
+  if (s == "pi") return *v = M_PI, true;
+  if (s == "-pi") return *v = -M_PI, true;
+  return absl::SimpleAtod(s, v) && std::isfinite(*v);
+}
+
+// "lo,hi" with lo <= hi.
+std::pair<double, double> ParseRange(const std::string& flag, const std::string& text) {
+  std::vector<std::string> parts = absl::StrSplit(text, ',');
+  double lo, hi;
+  if (parts.size() != 2 || !ParseNumber(parts[0], &lo) || !ParseNumber(parts[1], &hi) ||
+      lo > hi) {
+    Usage(absl::StrCat("--", flag, "='", text, "' must be lo,hi with lo <= hi"));
+  }
+  return {lo, hi};
+}
+
+// SplitMix64: decorrelates (seed, index) into a generator seed.
+uint64_t SplitMix64(uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+// The initial state of trajectory `index`: uniform in the header's ranges,
+// from a generator that depends on (seed, index) only. Uses the top 53 bits
+// of each draw, so it is the same with any standard library.
+StateVector SampleStart(const DatasetHeader& h, uint64_t index) {
+  uint64_t state = SplitMix64(h.seed ^ SplitMix64(index));
+  StateVector x(h.state_dim);
+  for (int i = 0; i < h.state_dim; ++i) {
+    state = SplitMix64(state);
+    const double u = static_cast<double>(state >> 11) * 0x1.0p-53;
+    x[i] = h.sample_lower[i] + u * (h.sample_upper[i] - h.sample_lower[i]);
+  }
+  return x;
+}
+
+// --- Worker -> parent messages: u8 kind, u64 index, f64 solve_ms, u32 len, bytes.
+enum : uint8_t { kRecord = 1, kFailure = 2 };
+
+bool WriteFull(int fd, const char* p, size_t n) {
+  while (n > 0) {
+    const ssize_t w = ::write(fd, p, n);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) return false;
+    p += w;
+    n -= static_cast<size_t>(w);
+  }
+  return true;
+}
+bool ReadFull(int fd, char* p, size_t n) {
+  while (n > 0) {
+    const ssize_t r = ::read(fd, p, n);
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) return false;
+    p += r;
+    n -= static_cast<size_t>(r);
+  }
+  return true;
+}
+
+struct Message {
+  uint8_t kind = 0;
+  uint64_t index = 0;
+  double solve_ms = 0;
+  std::string bytes;  // record block or failure reason
+};
+
+bool SendMessage(int fd, const Message& m) {
+  std::string s(1, static_cast<char>(m.kind));
+  s.append(reinterpret_cast<const char*>(&m.index), 8);
+  s.append(reinterpret_cast<const char*>(&m.solve_ms), 8);
+  const uint32_t len = static_cast<uint32_t>(m.bytes.size());
+  s.append(reinterpret_cast<const char*>(&len), 4);
+  s += m.bytes;
+  return WriteFull(fd, s.data(), s.size());
+}
+
+bool ReceiveMessage(int fd, Message* m) {
+  char head[21];
+  if (!ReadFull(fd, head, sizeof head)) return false;
+  m->kind = static_cast<uint8_t>(head[0]);
+  std::memcpy(&m->index, head + 1, 8);
+  std::memcpy(&m->solve_ms, head + 9, 8);
+  uint32_t len;
+  std::memcpy(&len, head + 17, 4);
+  m->bytes.resize(len);
+  return ReadFull(fd, m->bytes.data(), len);
+}
+
+// Solves trajectory `index` and encodes the outcome.
+Message SolveOne(const DatasetHeader& h, const KinematicCar& car, IpoptCollocation* solver,
+                 uint64_t index) {
+  Message m;
+  m.index = index;
+  const StateVector x0 = SampleStart(h, index);
+  const Eigen::Vector2d goal(h.goal[0], h.goal[1]);
+  const auto t0 = std::chrono::steady_clock::now();
+  absl::StatusOr<CollocationResult> r =
+      solver->Solve(CollocationProblem::Partial(car, x0, goal));
+  m.solve_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  if (!r.ok()) {
+    m.kind = kFailure;
+    m.bytes = absl::StrCat("invalid:", r.status().message());
+    return m;
+  }
+  if (!r->ok()) {
+    m.kind = kFailure;
+    m.bytes = r->FailureReason();
+    return m;
+  }
+  DatasetTrajectory tr;
+  tr.index = index;
+  tr.initial_state = Eigen::VectorXd(x0);
+  const int n = r->trajectory.size();
+  tr.t = r->trajectory.t;
+  tr.t.front() = 0.0;
+  tr.x.resize(h.state_dim, n);
+  tr.u.resize(h.control_dim, n);
+  for (int k = 0; k < n; ++k) {
+    tr.x.col(k) = Eigen::VectorXd(car.Canonicalize(r->trajectory.x[k]));
+    tr.u.col(k) = Eigen::VectorXd(r->trajectory.u[k]);
+  }
+  tr.cost = r->cost;
+  tr.tf = tr.t.back();
+  tr.final_position_error = (car.Position(r->trajectory.x.back()) - goal).norm();
+  m.kind = kRecord;
+  m.bytes = EncodeRecordBlock(h, tr);
+  return m;
+}
+
+[[noreturn]] void WorkerMain(const DatasetHeader& h, const IpoptCollocationOptions& options,
+                             const RunningCost& cost, const std::vector<uint64_t>& indices,
+                             int fd) {
+  KinematicCar car;
+  absl::StatusOr<std::unique_ptr<IpoptCollocation>> solver =
+      IpoptCollocation::Create(car, cost, options);
+  if (!solver.ok()) {
+    std::cerr << "gen_dataset worker: " << solver.status() << "\n";
+    ::_exit(kExitIo);
+  }
+  for (uint64_t index : indices) {
+    if (!SendMessage(fd, SolveOne(h, car, solver->get(), index))) ::_exit(kExitIo);
+  }
+  ::close(fd);
+  ::_exit(0);
+}
+
+std::string FormatDuration(double s) {
+  if (!std::isfinite(s)) return "?";
+  const int total = static_cast<int>(std::lround(s));
+  if (total >= 3600) return absl::StrFormat("%dh%02dm", total / 3600, total % 3600 / 60);
+  if (total >= 60) return absl::StrFormat("%dm%02ds", total / 60, total % 60);
+  return absl::StrFormat("%ds", total);
+}
+
+int Run() {
+  const auto wall0 = std::chrono::steady_clock::now();
+  if (absl::GetFlag(FLAGS_system) != "kinematic_car") {
+    Usage(absl::StrCat("--system='", absl::GetFlag(FLAGS_system),
+                       "' is not supported (only kinematic_car)"));
+  }
+  const int64_t count = absl::GetFlag(FLAGS_count);
+  if (count < 0) Usage("--count must be >= 0");
+  const std::string out = ResolvePath(absl::GetFlag(FLAGS_out));
+  if (out.empty()) Usage("--out is required");
+  int shard = 0, shards = 1;
+  {
+    std::vector<std::string> p = absl::StrSplit(absl::GetFlag(FLAGS_shard), '/');
+    if (p.size() != 2 || !absl::SimpleAtoi(p[0], &shard) || !absl::SimpleAtoi(p[1], &shards) ||
+        shards < 1 || shard < 0 || shard >= shards) {
+      Usage(absl::StrCat("--shard='", absl::GetFlag(FLAGS_shard), "' must be i/n, 0 <= i < n"));
+    }
+  }
+  int workers = absl::GetFlag(FLAGS_workers);
+  if (workers < 0) Usage("--workers must be >= 0");
+  if (workers == 0) workers = std::max<int>(1, static_cast<int>(::sysconf(_SC_NPROCESSORS_ONLN)));
+
+  KinematicCar car;
+  const auto [x_lo, x_hi] = ParseRange("x_range", absl::GetFlag(FLAGS_x_range));
+  const auto [y_lo, y_hi] = ParseRange("y_range", absl::GetFlag(FLAGS_y_range));
+  const auto [th_lo, th_hi] = ParseRange("theta_range", absl::GetFlag(FLAGS_theta_range));
+  const auto [v_lo, v_hi] = ParseRange("v_range", absl::GetFlag(FLAGS_v_range));
+  if (v_lo < car.bounds().state_lower[3] || v_hi > car.bounds().state_upper[3]) {
+    Usage("--v_range must lie within the car's speed bounds [-2, 2]");
+  }
+  const auto [r_w, r_a] = ParseRange("control_weight", absl::GetFlag(FLAGS_control_weight));
+  RunningCost cost{absl::GetFlag(FLAGS_time_weight), ControlVector(2)};
+  cost.control_weight << r_w, r_a;
+  if (absl::Status s = cost.Validate(2); !s.ok()) Usage(std::string(s.message()));
+
+  IpoptCollocationOptions options;
+  options.intervals = absl::GetFlag(FLAGS_intervals);
+  options.tf_max = absl::GetFlag(FLAGS_tf_max);
+  options.max_end_error = absl::GetFlag(FLAGS_max_end_error);
+  if (absl::Status s = options.Validate(); !s.ok()) Usage(std::string(s.message()));
+
+  DatasetHeader h;
+  h.system = car.name();
+  h.state_dim = 4;
+  h.control_dim = 2;
+  h.sample_lower = Eigen::Vector4d(x_lo, y_lo, th_lo, v_lo);
+  h.sample_upper = Eigen::Vector4d(x_hi, y_hi, th_hi, v_hi);
+  h.goal = Eigen::Vector2d(0, 0);
+  h.state_lower = car.bounds().state_lower;
+  h.state_upper = car.bounds().state_upper;
+  h.control_lower = car.bounds().control_lower;
+  h.control_upper = car.bounds().control_upper;
+  h.time_weight = cost.time_weight;
+  h.control_weight = cost.control_weight;
+  h.seed = absl::GetFlag(FLAGS_seed);
+  h.count = static_cast<uint64_t>(count);
+  std::tie(h.first_index, h.end_index) = ShardRange(h.count, shard, shards);
+  h.intervals = options.intervals;
+  h.tf_min = options.tf_min;
+  h.tf_max = options.tf_max;
+  h.max_end_error = options.max_end_error;
+  h.solver = absl::StrFormat(
+      "ipopt 3.11 (MUMPS), Hermite-Simpson separated form, first-order-hold control, N=%d, "
+      "exact Hessian, tol=%g, guesses forward+reverse (cheaper kept) then up to %d random; "
+      "samples_per_interval=%d, states re-integrated with RK4 step <= %g s, canonical heading; "
+      "bound_tolerance=%g",
+      options.intervals, options.tolerance, options.random_guesses,
+      options.samples_per_interval, options.resimulation_max_step, options.bound_tolerance);
+  if (absl::Status s = ValidateDatasetHeader(h); !s.ok()) Usage(std::string(s.message()));
+
+  // Open the output.
+  std::unique_ptr<DatasetWriter> writer;
+  uint64_t next = h.first_index;
+  if (absl::GetFlag(FLAGS_resume)) {
+    auto w = DatasetWriter::Resume(out, h, &next);
+    if (w.ok()) {
+      writer = *std::move(w);
+      std::cerr << "gen_dataset: resuming " << writer->partial_path() << " with "
+                << writer->records() << " records, next index " << next << "\n";
+    } else if (w.status().code() != absl::StatusCode::kNotFound) {
+      std::cerr << "gen_dataset: " << w.status().message() << "\n";
+      return kExitUsage;
+    } else if (absl::StatusOr<Dataset> done = ReadDataset(out); done.ok()) {
+      if (!SameDatasetSet(done->header, h) || done->header.first_index != h.first_index ||
+          done->header.end_index != h.end_index) {
+        std::cerr << "gen_dataset: " << out << " exists and describes a different set\n";
+        return kExitUsage;
+      }
+      nlohmann::json j = {{"written", done->trajectories.size()},
+                          {"written_this_run", 0},
+                          {"failures", 0},
+                          {"failures_by_reason", nlohmann::json::object()},
+                          {"wall_s", 0.0},
+                          {"out", out},
+                          {"note", "already complete"}};
+      std::cout << j.dump() << std::endl;
+      return 0;
+    } else {
+      std::cerr << "gen_dataset: nothing to resume at " << out << ".partial; starting afresh\n";
+    }
+  }
+  if (writer == nullptr) {
+    auto w = DatasetWriter::Create(out, h);
+    if (!w.ok()) {
+      std::cerr << "gen_dataset: " << w.status().message() << "\n";
+      return kExitIo;
+    }
+    writer = *std::move(w);
+  }
+  const uint64_t written_before = writer->records();
+
+  std::vector<uint64_t> pending;
+  for (uint64_t i = next; i < h.end_index; ++i) pending.push_back(i);
+  workers = std::max(1, std::min<int>(workers, static_cast<int>(pending.size())));
+
+  // Fork the workers (before this process touches Ipopt).
+  std::vector<pid_t> pids;
+  std::vector<int> fds;
+  if (!pending.empty()) {
+    std::cout.flush();
+    std::cerr.flush();
+    for (int w = 0; w < workers; ++w) {
+      std::vector<uint64_t> mine;
+      for (size_t j = w; j < pending.size(); j += workers) mine.push_back(pending[j]);
+      int p[2];
+      if (::pipe(p) != 0) {
+        std::cerr << "gen_dataset: pipe: " << std::strerror(errno) << "\n";
+        return kExitIo;
+      }
+      const pid_t pid = ::fork();
+      if (pid < 0) {
+        std::cerr << "gen_dataset: fork: " << std::strerror(errno) << "\n";
+        return kExitIo;
+      }
+      if (pid == 0) {
+        ::close(p[0]);
+        for (int fd : fds) ::close(fd);
+        WorkerMain(h, options, cost, mine, p[1]);
+      }
+      ::close(p[1]);
+      pids.push_back(pid);
+      fds.push_back(p[0]);
+    }
+  }
+
+  // Collect in index order.
+  std::map<std::string, int64_t> failures_by_reason;
+  int64_t failures = 0, written = 0;
+  std::vector<double> solve_ms;
+  const double progress_s = absl::GetFlag(FLAGS_progress_s);
+  const int64_t abort_after = absl::GetFlag(FLAGS_debug_abort_after);
+  auto last_progress = std::chrono::steady_clock::now();
+  const auto loop0 = last_progress;
+  int exit_code = 0;
+  for (size_t j = 0; j < pending.size(); ++j) {
+    Message m;
+    if (!ReceiveMessage(fds[j % workers], &m) || m.index != pending[j]) {
+      std::cerr << "gen_dataset: worker " << j % workers << " died or sent garbage before index "
+                << pending[j] << "\n";
+      exit_code = kExitIo;
+      break;
+    }
+    solve_ms.push_back(m.solve_ms);
+    if (m.kind == kRecord) {
+      if (abort_after >= 0 && written == abort_after) {
+        // Simulated crash mid-write (for the --resume test).
+        std::FILE* f = std::fopen(writer->partial_path().c_str(), "ab");
+        if (f != nullptr) {
+          std::fwrite(m.bytes.data(), 1, m.bytes.size() / 2, f);
+          std::fclose(f);
+        }
+        for (pid_t pid : pids) ::kill(pid, SIGKILL);
+        ::_exit(9);
+      }
+      if (absl::Status s = writer->AppendEncoded(m.bytes); !s.ok()) {
+        std::cerr << "gen_dataset: " << s.message() << "\n";
+        exit_code = kExitIo;
+        break;
+      }
+      ++written;
+    } else {
+      ++failures;
+      ++failures_by_reason[m.bytes];
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (progress_s > 0 &&
+        (std::chrono::duration<double>(now - last_progress).count() >= progress_s ||
+         j + 1 == pending.size())) {
+      last_progress = now;
+      const double elapsed = std::chrono::duration<double>(now - loop0).count();
+      const double rate = (j + 1) / std::max(elapsed, 1e-9);
+      std::cerr << absl::StrFormat(
+                       "gen_dataset: %d/%d (%.1f%%) %.1f traj/s ETA %s, written %d, failures %d",
+                       j + 1, pending.size(), 100.0 * (j + 1) / pending.size(), rate,
+                       FormatDuration((pending.size() - j - 1) / rate), written, failures)
+                << std::endl;
+    }
+  }
+  for (int fd : fds) ::close(fd);
+  for (pid_t pid : pids) {
+    if (exit_code != 0) ::kill(pid, SIGKILL);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    if (exit_code == 0 && !(WIFEXITED(status) && WEXITSTATUS(status) == 0)) {
+      std::cerr << "gen_dataset: a worker exited abnormally (status " << status << ")\n";
+      exit_code = kExitIo;
+    }
+  }
+  if (exit_code != 0) return exit_code;
+  if (absl::Status s = writer->Finish(); !s.ok()) {
+    std::cerr << "gen_dataset: " << s.message() << "\n";
+    return kExitIo;
+  }
+  std::sort(solve_ms.begin(), solve_ms.end());
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  nlohmann::json reasons = nlohmann::json::object();
+  for (const auto& [reason, n] : failures_by_reason) reasons[reason] = n;
+  nlohmann::json j = {
+      {"written", written_before + written},
+      {"written_this_run", written},
+      {"failures", failures},
+      {"failures_by_reason", reasons},
+      {"attempted_this_run", pending.size()},
+      {"first_index", h.first_index},
+      {"end_index", h.end_index},
+      {"workers", workers},
+      {"solve_ms_median", solve_ms.empty() ? 0.0 : solve_ms[solve_ms.size() / 2]},
+      {"wall_s", wall_s},
+      {"out", out},
+  };
+  std::cout << j.dump() << std::endl;
+  return (written_before + written == 0 && h.end_index > h.first_index) ? kExitNothingSolved : 0;
+}
+
+}  // namespace
+}  // namespace kinoplan
+
+int main(int argc, char** argv) {
+  absl::SetProgramUsageMessage(
+      "gen_dataset --system=kinematic_car --count=N --seed=S --out=FILE [--resume] "
+      "[--shard=i/n] [--workers=W]");
+  std::vector<char*> rest = absl::ParseCommandLine(argc, argv);
+  if (rest.size() > 1) {
+    std::cerr << "gen_dataset: unexpected argument '" << rest[1] << "'\n";
+    return 2;
+  }
+  // Ipopt and MUMPS allocate and free large blocks every solve; without
+  // this, glibc trims and re-grows the heap each time (~25% of the solve
+  // time on this machine, measured with //steering:ipopt_benchmark).
+  ::mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  ::mallopt(M_TOP_PAD, 64 << 20);
+  ::mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  return kinoplan::Run();
+}
