@@ -194,3 +194,65 @@ cc_test(
         "//third_party:gtest_main",
     ],
 )
+
+cc_test(
+    name = "neighbor_index_test",
+    size = "small",
+    srcs = ["neighbor_index_test.cc"],
+    deps = [
+        ":neighbor_index",
+        ":sampler",
+        "//third_party:gtest_main",
+    ],
+)
+
+cc_test(
+    name = "sampler_test",
+    size = "small",
+    srcs = ["sampler_test.cc"],
+    data = ["//data:scenarios"],
+    deps = [
+        ":connection_radius",
+        ":sampler",
+        ":test_problem",
+        "//third_party:gtest_main",
+    ],
+)
+
+cc_test(
+    name = "tree_test",
+    size = "small",
+    srcs = ["tree_test.cc"],
+    data = ["//data:scenarios"],
+    deps = [
+        ":test_problem",
+        ":tree",
+        "//third_party:gtest_main",
+    ],
+)
+
+cc_test(
+    name = "edge_checker_test",
+    size = "small",
+    srcs = ["edge_checker_test.cc"],
+    data = ["//data:scenarios"],
+    deps = [
+        ":edge_checker",
+        ":test_problem",
+        "//dynamics:double_integrator",
+        "//third_party:gtest_main",
+    ],
+)
+
+cc_test(
+    name = "solution_check_test",
+    size = "small",
+    srcs = ["solution_check_test.cc"],
+    data = ["//data:scenarios"],
+    deps = [
+        ":fmt_star",
+        ":solution_check",
+        ":test_problem",
+        "//third_party:gtest_main",
+    ],
+)
