@@ -275,3 +275,16 @@ cc_test(
         "//third_party:gtest_main",
     ],
 )
+
+# Ipopt against the double integrator's closed forms (disteer's steering).
+cc_test(
+    name = "ipopt_di_crosscheck_test",
+    srcs = ["ipopt_di_crosscheck_test.cc"],
+    deps = [
+        ":double_integrator_steering",
+        ":ipopt_collocation",
+        "//dynamics:double_integrator",
+        "//dynamics:trajectory",
+        "//third_party:gtest_main",
+    ],
+)
