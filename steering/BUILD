@@ -288,3 +288,30 @@ cc_test(
         "//third_party:gtest_main",
     ],
 )
+
+# The collocation behind the Steering interface (PFF).
+cc_library(
+    name = "ipopt_steering",
+    srcs = ["ipopt_steering.cc"],
+    hdrs = ["ipopt_steering.h"],
+    deps = [
+        ":ipopt_collocation",
+        ":steering",
+        "//dynamics:running_cost",
+        "//dynamics:system",
+        "//third_party:absl_status",
+        "//third_party:eigen",
+    ],
+)
+
+cc_test(
+    name = "ipopt_steering_test",
+    srcs = ["ipopt_steering_test.cc"],
+    deps = [
+        ":ipopt_steering",
+        "//dynamics:double_integrator",
+        "//dynamics:kinematic_car",
+        "//dynamics:trajectory",
+        "//third_party:gtest_main",
+    ],
+)

@@ -1,0 +1,68 @@
+// Ipopt collocation behind the Steering interface: PFF steering for any
+// system (for the car, the optimal-control ground truth the learned
+// steering is measured against; slow: tens of ms per call).
+//
+//   KinematicCar car;
+//   auto steer = IpoptSteering::Create(car, RunningCost{1.0, ControlVector::Ones(2)});
+//   double T;
+//   double J = (*steer)->SegCostPartial(x0, Eigen::Vector2d(0, 0), &T);  // +inf on failure
+//   Edge edge;
+//   if ((*steer)->SteerPartial(x0, goal, &edge)) { ... edge.end_error <= max_end_error ... }
+//
+// SegCostPartial and SteerPartial both solve the collocation problem
+// (ipopt_collocation.h: both default guesses, best kept) and agree: the
+// cost is that of the re-integrated trajectory. The last solve is cached,
+// so SegCostPartial followed by SteerPartial on the same pair solves once.
+// partial_is_exact() is false (the end is within max_end_error, reported
+// in edge.end_error); supports_full() is false (a local NLP optimum is not
+// the exact TPBVP the interface promises; use IpoptCollocation directly).
+#ifndef KINOPLAN_STEERING_IPOPT_STEERING_H_
+#define KINOPLAN_STEERING_IPOPT_STEERING_H_
+
+#include <memory>
+#include <optional>
+
+#include <Eigen/Core>
+
+#include "absl/status/statusor.h"
+#include "dynamics/running_cost.h"
+#include "dynamics/system.h"
+#include "steering/ipopt_collocation.h"
+#include "steering/steering.h"
+
+namespace kinoplan {
+
+class IpoptSteering final : public Steering {
+ public:
+  // InvalidArgument for bad options or cost. `system` must outlive this.
+  static absl::StatusOr<std::unique_ptr<IpoptSteering>> Create(
+      const System& system, RunningCost cost, IpoptCollocationOptions options = {});
+
+  const System& system() const override { return solver_->system(); }
+  const RunningCost& running_cost() const override { return solver_->cost(); }
+  bool partial_is_exact() const override { return false; }
+  bool supports_full() const override { return false; }
+
+  // The full result of the last solve (for its status and attempts).
+  const std::optional<CollocationResult>& last_result() const { return last_; }
+
+ private:
+  explicit IpoptSteering(std::unique_ptr<IpoptCollocation> solver)
+      : solver_(std::move(solver)) {}
+
+  // Solves (or reuses the cached solve of) from -> to; the result or nullptr on failure.
+  const CollocationResult* SolveCached(const StateVector& from, const Eigen::Vector2d& to);
+
+  double DoSegCostPartial(const StateVector& from, const Eigen::Vector2d& to,
+                          double* duration) override;
+  bool DoSteerPartial(const StateVector& from, const Eigen::Vector2d& to, Edge* edge) override;
+
+  std::unique_ptr<IpoptCollocation> solver_;
+  StateVector last_from_;
+  Eigen::Vector2d last_to_;
+  std::optional<CollocationResult> last_;
+};
+
+}  // namespace kinoplan
+
+#endif  // KINOPLAN_STEERING_IPOPT_STEERING_H_
