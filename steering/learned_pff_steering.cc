@@ -144,8 +144,8 @@ bool LearnedPffSteering::DoSteerPartial(const StateVector& from, const Eigen::Ve
     if (e < best) {
       best = e;
       best_k = k + 1;
-    } else if (best <= options_.capture_radius) {
-      break;  // passed the closest point
+    } else if (best_k > 0 && best <= options_.capture_radius) {
+      break;  // passed the closest point (a start near the target may first move away)
     }
     if (t_next - t[best_k] >= options_.patience) break;
   }

@@ -17,8 +17,10 @@
 // acceleration further to [(v_lo - v)/h, (v_hi - v)/h] so that the speed (linear
 // in t under the hold) stays within the speed bounds over the whole step.
 // The rollout stops
-//  - when the position error to the target grows again after having come
-//    within `capture_radius` (the car passed its closest point), or
+//  - when the position error to the target grows again after a new least
+//    error within `capture_radius` was reached (the car passed its closest
+//    point; the start itself does not count, as a car near the target may
+//    have to move away first), or
 //  - after `patience` seconds without a new least error, or at `max_duration`;
 // and the edge is cut at the knot of least error. With `refine_end` the last
 // hold interval is then shortened (or the next one started) to the time of
@@ -58,8 +60,8 @@ struct LearnedPffSteeringOptions {
   double control_step = 0.05;   // zero-order-hold period of the controller [s]
   int substeps = 5;             // RK4 steps per control step
   double max_duration = 15.0;   // time cap of a rollout [s]
-  double capture_radius = 0.5;  // within this error, stop as soon as the error grows [m]
-  double patience = 3.0;        // stop after this long without a new least error [s]
+  double capture_radius = 0.1;  // within this error, stop as soon as the error grows [m]
+  double patience = 8.0;        // stop after this long without a new least error [s]
   bool refine_end = true;       // cut the last interval at the time of least error
   int batch_capacity = 64;      // candidates per batched cost-to-go product
 

@@ -1,0 +1,307 @@
+// train: fits the car's learned PFF models (controller and cost-to-go) to an
+// optimal-trajectory data set.
+//
+//   bazel run -c opt //tools:train -- --dataset=car.kpds --out=models/car
+//
+// Every sample of every trajectory is a training example (by the principle
+// of optimality the tail of an optimal trajectory is optimal from each of its
+// states): input = features(state, goal) (learning/car_model.h), controller
+// target = the optimal control [omega, a] there, cost-to-go target = the
+// remaining cost and time [J, T]. With --mirror (default) every sample is
+// also used reflected about the car's axis. Validation holds out whole
+// trajectories. Writes OUT/controller.kpnn and OUT/cost_to_go.kpnn (their
+// metadata records the data set, ranges, cost weights and training summary)
+// and prints one progress line per epoch and, last, one JSON summary line.
+//
+// Exit codes: 0 success; 2 bad input (flags, unreadable or wrong data set).
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "absl/flags/flag.h"
+#include "absl/flags/parse.h"
+#include "absl/flags/usage.h"
+#include "absl/status/status.h"
+#include "absl/strings/numbers.h"
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+#include "absl/strings/str_split.h"
+#include "learning/car_model.h"
+#include "learning/dataset.h"
+#include "learning/mlp.h"
+#include "learning/trainer.h"
+#include "nlohmann/json.hpp"
+
+ABSL_FLAG(std::string, dataset, "", "optimal-trajectory data set (kinoplan-dataset file)");
+ABSL_FLAG(std::string, out, "", "output model directory (created if missing)");
+ABSL_FLAG(std::string, features, "body", "input features: body or world");
+ABSL_FLAG(std::string, controller_hidden, "64,64,64", "controller hidden layer widths");
+ABSL_FLAG(std::string, cost_hidden, "64,64", "cost-to-go hidden layer widths");
+ABSL_FLAG(std::string, activation, "tanh", "hidden activation: tanh or relu");
+ABSL_FLAG(bool, mirror, true, "also train on every sample mirrored about the car's axis");
+ABSL_FLAG(int, stride, 1, "use every stride-th sample of each trajectory");
+ABSL_FLAG(int, epochs, 200, "maximum epochs per network");
+ABSL_FLAG(int, batch, 256, "minibatch size");
+ABSL_FLAG(double, lr, 1e-3, "initial Adam learning rate");
+ABSL_FLAG(double, lr_decay, 0.98, "learning-rate factor per epoch");
+ABSL_FLAG(int, patience, 20, "early stopping: epochs without validation improvement");
+ABSL_FLAG(double, validation, 0.1, "share of trajectories held out for validation");
+ABSL_FLAG(uint64_t, seed, 1, "seed of initialisation, split and shuffling");
+ABSL_FLAG(int, threads, 2, "training threads (results do not depend on it)");
+ABSL_FLAG(double, time_limit_s, 1e9, "wall-clock budget per network");
+ABSL_FLAG(std::string, only, "", "train only 'controller' or 'cost_to_go' (the other is "
+                                 "copied from --out if present)");
+
+namespace kinoplan {
+namespace {
+
+constexpr int kBadInput = 2;
+
+std::string Resolve(const std::string& path) {
+  const char* wd = std::getenv("BUILD_WORKING_DIRECTORY");
+  if (wd == nullptr || path.empty() || path[0] == '/') return path;
+  return absl::StrCat(wd, "/", path);
+}
+
+absl::StatusOr<std::vector<int>> ParseWidths(const std::string& flag, const std::string& s) {
+  std::vector<int> out;
+  for (absl::string_view part : absl::StrSplit(s, ',', absl::SkipEmpty())) {
+    int n;
+    if (!absl::SimpleAtoi(part, &n) || n < 1 || n > 4096) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("--", flag, ": '", part, "' is not a layer width in [1, 4096]"));
+    }
+    out.push_back(n);
+  }
+  if (out.empty()) return absl::InvalidArgumentError(absl::StrCat("--", flag, ": empty"));
+  return out;
+}
+
+std::string FormatSeconds(double s) {
+  if (s < 60) return absl::StrFormat("%.0fs", s);
+  if (s < 3600) return absl::StrFormat("%dm%02ds", static_cast<int>(s) / 60,
+                                       static_cast<int>(s) % 60);
+  return absl::StrFormat("%dh%02dm", static_cast<int>(s) / 3600,
+                         (static_cast<int>(s) % 3600) / 60);
+}
+
+nlohmann::json Vec(const Eigen::VectorXd& v) {
+  nlohmann::json j = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) j.push_back(v[i]);
+  return j;
+}
+
+int Run() {
+  const std::string dataset_path = Resolve(absl::GetFlag(FLAGS_dataset));
+  const std::string out_dir = Resolve(absl::GetFlag(FLAGS_out));
+  if (dataset_path.empty() || out_dir.empty()) {
+    std::cerr << "train: --dataset and --out are required\n";
+    return kBadInput;
+  }
+  absl::StatusOr<CarFeatureSet> features = ParseCarFeatureSet(absl::GetFlag(FLAGS_features));
+  absl::StatusOr<std::vector<int>> chidden =
+      ParseWidths("controller_hidden", absl::GetFlag(FLAGS_controller_hidden));
+  absl::StatusOr<std::vector<int>> jhidden =
+      ParseWidths("cost_hidden", absl::GetFlag(FLAGS_cost_hidden));
+  for (const absl::Status& s : {features.status(), chidden.status(), jhidden.status()}) {
+    if (!s.ok()) {
+      std::cerr << "train: " << s.message() << "\n";
+      return kBadInput;
+    }
+  }
+  const std::string act = absl::GetFlag(FLAGS_activation);
+  if (act != "tanh" && act != "relu") {
+    std::cerr << "train: --activation must be tanh or relu\n";
+    return kBadInput;
+  }
+  const Activation hidden = act == "tanh" ? Activation::kTanh : Activation::kRelu;
+  const std::string only = absl::GetFlag(FLAGS_only);
+  if (!only.empty() && only != "controller" && only != "cost_to_go") {
+    std::cerr << "train: --only must be controller or cost_to_go\n";
+    return kBadInput;
+  }
+  const int stride = absl::GetFlag(FLAGS_stride);
+  if (stride < 1) {
+    std::cerr << "train: --stride must be >= 1\n";
+    return kBadInput;
+  }
+  TrainerOptions options;
+  options.max_epochs = absl::GetFlag(FLAGS_epochs);
+  options.batch_size = absl::GetFlag(FLAGS_batch);
+  options.learning_rate = absl::GetFlag(FLAGS_lr);
+  options.learning_rate_decay = absl::GetFlag(FLAGS_lr_decay);
+  options.patience = absl::GetFlag(FLAGS_patience);
+  options.validation_fraction = absl::GetFlag(FLAGS_validation);
+  options.seed = absl::GetFlag(FLAGS_seed);
+  options.num_threads = absl::GetFlag(FLAGS_threads);
+  options.time_limit_s = absl::GetFlag(FLAGS_time_limit_s);
+  if (absl::Status s = options.Validate(); !s.ok()) {
+    std::cerr << "train: " << s.message() << "\n";
+    return kBadInput;
+  }
+
+  absl::StatusOr<Dataset> data = ReadDataset(dataset_path);
+  if (!data.ok()) {
+    std::cerr << "train: " << data.status().message() << "\n";
+    return kBadInput;
+  }
+  const DatasetHeader& header = data->header;
+  if (header.system != "kinematic_car" || header.state_dim != 4 || header.control_dim != 2 ||
+      header.goal.size() != 2) {
+    std::cerr << "train: " << dataset_path << ": system " << header.system
+              << " with state/control " << header.state_dim << "/" << header.control_dim
+              << "; this tool trains the kinematic car (4/2, goal = a position)\n";
+    return kBadInput;
+  }
+  const FlatSamples flat = FlattenSamples(*data);
+  const Eigen::Vector2d goal(header.goal[0], header.goal[1]);
+  const int dim = CarFeatureDim(*features);
+  const bool mirror = absl::GetFlag(FLAGS_mirror);
+  // Pick samples: every stride-th along each trajectory, always the first.
+  std::vector<int> picked;
+  for (int i = 0, k = 0; i < static_cast<int>(flat.trajectory.size()); ++i) {
+    if (i > 0 && flat.trajectory[i] != flat.trajectory[i - 1]) k = 0;
+    if (k++ % stride == 0) picked.push_back(i);
+  }
+  const int copies = mirror ? 2 : 1;
+  const int n = static_cast<int>(picked.size()) * copies;
+  TrainingData controller_data, cost_data;
+  controller_data.inputs.resize(dim, n);
+  controller_data.targets.resize(2, n);
+  cost_data.targets.resize(2, n);
+  controller_data.groups.resize(n);
+  for (int c = 0; c < copies; ++c) {
+    for (size_t p = 0; p < picked.size(); ++p) {
+      const int i = picked[p];
+      const int col = c * static_cast<int>(picked.size()) + static_cast<int>(p);
+      const Eigen::Vector4d x = flat.states.col(i);
+      CarFeatures(*features, x.data(), goal, controller_data.inputs.col(col).data());
+      controller_data.targets(0, col) = flat.controls(0, i);
+      controller_data.targets(1, col) = flat.controls(1, i);
+      if (c == 1) {
+        MirrorCarFeatures(*features, controller_data.inputs.col(col).data());
+        controller_data.targets(0, col) = -flat.controls(0, i);
+      }
+      cost_data.targets(0, col) = flat.cost_to_go[i];
+      cost_data.targets(1, col) = flat.time_to_go[i];
+      controller_data.groups[col] = flat.trajectory[i];
+    }
+  }
+  cost_data.inputs = controller_data.inputs;
+  cost_data.groups = controller_data.groups;
+  std::cout << "train: " << data->trajectories.size() << " trajectories, " << n
+            << " samples (" << picked.size() << " x " << copies << "), features "
+            << CarFeatureSetName(*features) << " (" << dim << ")" << std::endl;
+
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) {
+    std::cerr << "train: cannot create " << out_dir << ": " << ec.message() << "\n";
+    return kBadInput;
+  }
+
+  nlohmann::json base;
+  base["dataset"] = std::filesystem::path(dataset_path).filename().string();
+  base["trajectories"] = data->trajectories.size();
+  base["dataset_seed"] = header.seed;
+  base["sample_lower"] = Vec(header.sample_lower);
+  base["sample_upper"] = Vec(header.sample_upper);
+  base["time_weight"] = header.time_weight;
+  base["control_weight"] = Vec(header.control_weight);
+  base["control_lower"] = Vec(header.control_lower);
+  base["control_upper"] = Vec(header.control_upper);
+  base["state_lower"] = nlohmann::json::array();
+  base["state_upper"] = nlohmann::json::array();
+  for (int i = 0; i < header.state_dim; ++i) {
+    // JSON has no infinity: null for unbounded components.
+    const double lo = header.state_lower[i], hi = header.state_upper[i];
+    base["state_lower"].push_back(std::isfinite(lo) ? nlohmann::json(lo) : nlohmann::json());
+    base["state_upper"].push_back(std::isfinite(hi) ? nlohmann::json(hi) : nlohmann::json());
+  }
+  base["mirror"] = mirror;
+  base["stride"] = stride;
+  base["seed"] = options.seed;
+
+  CarPffModels models;
+  models.features = *features;
+  nlohmann::json summary_json;
+  summary_json["samples"] = n;
+  nlohmann::json meta_by_net[2];
+  const char* names[2] = {"controller", "cost_to_go"};
+  absl::StatusOr<CarPffModels> previous = LoadCarPffModels(out_dir);
+  for (int which = 0; which < 2; ++which) {
+    Mlp& net = which == 0 ? models.controller : models.cost_to_go;
+    if (!only.empty() && only != names[which]) {
+      if (!previous.ok() || previous->features != *features) {
+        std::cerr << "train: --only=" << only << " needs an existing model directory with "
+                  << "the same features: " << previous.status().message() << "\n";
+        return kBadInput;
+      }
+      net = which == 0 ? previous->controller : previous->cost_to_go;
+      meta_by_net[which] = nlohmann::json::parse(
+          which == 0 ? previous->controller_metadata : previous->cost_to_go_metadata);
+      continue;
+    }
+    std::vector<int> sizes{dim};
+    for (int w : which == 0 ? *chidden : *jhidden) sizes.push_back(w);
+    sizes.push_back(2);
+    std::mt19937_64 rng(options.seed + which);
+    net = Mlp::Create(sizes, hidden, &rng);
+    const TrainingData& td = which == 0 ? controller_data : cost_data;
+    absl::StatusOr<TrainingSummary> s =
+        TrainMlp(td, options, &net, [&](const EpochReport& r) {
+          std::cout << absl::StrFormat(
+                           "[%s] epoch %d/%d  loss %.4e  val %.4e  best %.4e%s  lr %.2e  "
+                           "%s  ETA %s",
+                           names[which], r.epoch + 1, r.max_epochs, r.train_loss,
+                           r.validation_loss, r.best_validation_loss, r.improved ? "*" : " ",
+                           r.learning_rate, FormatSeconds(r.elapsed_s),
+                           FormatSeconds(r.eta_s))
+                    << std::endl;
+        });
+    if (!s.ok()) {
+      std::cerr << "train: " << names[which] << ": " << s.status().message() << "\n";
+      return kBadInput;
+    }
+    nlohmann::json meta = base;
+    meta["sizes"] = sizes;
+    meta["activation"] = act;
+    meta["outputs"] = which == 0 ? nlohmann::json({"omega", "a"})
+                                 : nlohmann::json({"cost_to_go", "time_to_go"});
+    nlohmann::json t;
+    t["epochs"] = s->epochs;
+    t["best_epoch"] = s->best_epoch;
+    t["best_validation_loss"] = s->best_validation_loss;
+    t["final_train_loss"] = s->final_train_loss;
+    t["train_samples"] = s->train_samples;
+    t["validation_samples"] = s->validation_samples;
+    t["wall_s"] = s->wall_s;
+    t["stop_reason"] = s->stop_reason;
+    meta["training"] = t;
+    meta_by_net[which] = meta;
+    summary_json[names[which]] = t;
+  }
+  if (absl::Status s = SaveCarPffModels(out_dir, models, meta_by_net[0].dump(),
+                                        meta_by_net[1].dump());
+      !s.ok()) {
+    std::cerr << "train: " << s.message() << "\n";
+    return kBadInput;
+  }
+  summary_json["out"] = out_dir;
+  std::cout << summary_json.dump() << std::endl;
+  return 0;
+}
+
+}  // namespace
+}  // namespace kinoplan
+
+int main(int argc, char** argv) {
+  absl::SetProgramUsageMessage("train --dataset=FILE --out=DIR [options]");
+  std::vector<char*> rest = absl::ParseCommandLine(argc, argv);
+  if (rest.size() > 1) {
+    std::cerr << "train: unexpected positional argument '" << rest[1] << "'\n";
+    return kinoplan::kBadInput;
+  }
+  return kinoplan::Run();
+}
