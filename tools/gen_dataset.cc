@@ -20,8 +20,10 @@
 // parent writes them in index order.
 //
 // stderr: a progress line about every --progress_s seconds (done, rate,
-// ETA, failures). stdout: one JSON object as the last line, with written,
-// failures, failures_by_reason, wall_s, ...
+// ETA, failures). stdout: one JSON object as the last line: written (records
+// in the file), written_this_run, failures and failures_by_reason (this
+// run), wall_s, and min / median / p90 / max of the file's cost, tf and
+// final_position_error.
 // Exit: 0 done, 1 I/O or worker failure, 2 bad flags, 3 nothing solved.
 #include <malloc.h>
 #include <poll.h>
@@ -162,6 +164,7 @@ struct Message {
   uint8_t kind = 0;
   uint64_t index = 0;
   double solve_ms = 0;
+  double cost = 0, tf = 0, end_error = 0;  // of a record, for the summary
   std::string bytes;  // record block or failure reason
 };
 
@@ -169,6 +172,9 @@ bool SendMessage(int fd, const Message& m) {
   std::string s(1, static_cast<char>(m.kind));
   s.append(reinterpret_cast<const char*>(&m.index), 8);
   s.append(reinterpret_cast<const char*>(&m.solve_ms), 8);
+  s.append(reinterpret_cast<const char*>(&m.cost), 8);
+  s.append(reinterpret_cast<const char*>(&m.tf), 8);
+  s.append(reinterpret_cast<const char*>(&m.end_error), 8);
   const uint32_t len = static_cast<uint32_t>(m.bytes.size());
   s.append(reinterpret_cast<const char*>(&len), 4);
   s += m.bytes;
@@ -176,13 +182,16 @@ bool SendMessage(int fd, const Message& m) {
 }
 
 bool ReceiveMessage(int fd, Message* m) {
-  char head[21];
+  char head[45];
   if (!ReadFull(fd, head, sizeof head)) return false;
   m->kind = static_cast<uint8_t>(head[0]);
   std::memcpy(&m->index, head + 1, 8);
   std::memcpy(&m->solve_ms, head + 9, 8);
+  std::memcpy(&m->cost, head + 17, 8);
+  std::memcpy(&m->tf, head + 25, 8);
+  std::memcpy(&m->end_error, head + 33, 8);
   uint32_t len;
-  std::memcpy(&len, head + 17, 4);
+  std::memcpy(&len, head + 41, 4);
   m->bytes.resize(len);
   return ReadFull(fd, m->bytes.data(), len);
 }
@@ -225,6 +234,9 @@ Message SolveOne(const DatasetHeader& h, const KinematicCar& car, IpoptCollocati
   tr.tf = tr.t.back();
   tr.final_position_error = (car.Position(r->trajectory.x.back()) - goal).norm();
   m.kind = kRecord;
+  m.cost = tr.cost;
+  m.tf = tr.tf;
+  m.end_error = tr.final_position_error;
   m.bytes = EncodeRecordBlock(h, tr);
   return m;
 }
@@ -244,6 +256,16 @@ Message SolveOne(const DatasetHeader& h, const KinematicCar& car, IpoptCollocati
   }
   ::close(fd);
   ::_exit(0);
+}
+
+// min / median / p90 / max (nearest rank) of the file's records.
+nlohmann::json Summary(std::vector<double> v) {
+  if (v.empty()) return nlohmann::json::object();
+  std::sort(v.begin(), v.end());
+  const auto q = [&](double p) {
+    return v[std::min(v.size() - 1, static_cast<size_t>(p * (v.size() - 1) + 0.5))];
+  };
+  return {{"min", v.front()}, {"median", q(0.5)}, {"p90", q(0.9)}, {"max", v.back()}};
 }
 
 std::string FormatDuration(double s) {
@@ -327,8 +349,16 @@ int Run() {
   // Open the output.
   std::unique_ptr<DatasetWriter> writer;
   uint64_t next = h.first_index;
+  // cost, tf, final-position error of every record in the file, for the summary.
+  std::vector<double> costs, tfs, errors;
   if (absl::GetFlag(FLAGS_resume)) {
-    auto w = DatasetWriter::Resume(out, h, &next);
+    std::vector<DatasetTrajectory> existing;
+    auto w = DatasetWriter::Resume(out, h, &next, &existing);
+    for (const DatasetTrajectory& tr : existing) {
+      costs.push_back(tr.cost);
+      tfs.push_back(tr.tf);
+      errors.push_back(tr.final_position_error);
+    }
     if (w.ok()) {
       writer = *std::move(w);
       std::cerr << "gen_dataset: resuming " << writer->partial_path() << " with "
@@ -434,6 +464,9 @@ int Run() {
         break;
       }
       ++written;
+      costs.push_back(m.cost);
+      tfs.push_back(m.tf);
+      errors.push_back(m.end_error);
     } else {
       ++failures;
       ++failures_by_reason[m.bytes];
@@ -482,6 +515,9 @@ int Run() {
       {"end_index", h.end_index},
       {"workers", workers},
       {"solve_ms_median", solve_ms.empty() ? 0.0 : solve_ms[solve_ms.size() / 2]},
+      {"cost", Summary(costs)},
+      {"tf", Summary(tfs)},
+      {"final_position_error", Summary(errors)},
       {"wall_s", wall_s},
       {"out", out},
   };
