@@ -25,12 +25,23 @@
 //    started at T = 0 (f concave and increasing up to r1: the iterates rise
 //    monotonically and never overshoot). Otherwise f < 0 on [0, Ti] and the
 //    only root lies in the convex part.
-//  - r3, when it lies in the convex part, is the limit of Newton's method
-//    started above every root (Fujiwara's bound): the iterates fall
-//    monotonically. Otherwise every root lies in the concave part, where a
-//    concave f has at most two roots, so there is just r1.
-// Each run stops when it leaves its region (no root there) or converges; a
-// bisection on [0, bound] is the safety net should both fail to rounding.
+//  - r3, when it lies in the convex part, is found from any point x >= Ti
+//    with f'(x) > 0 (such a point lies on the increasing branch, right of
+//    f's minimum): a Newton step from there lands right of r3 (tangents of a
+//    convex function lie below it) and the iterates then fall monotonically.
+//    We take Halley steps (cubic convergence) when they stay on that branch
+//    and Newton steps otherwise, from the first guess sqrt of the root of
+//    w T^4 = k1 T^2 + 3 k3 (f without its k2 term; >= Ti, within ~30% of r3
+//    in typical planning queries, exact when k2 = 0), or, when that guess
+//    is left of f's minimum, from an upper bound on every root. When no
+//    root lies in the convex part, every root lies in the concave part,
+//    where a concave f has at most two roots, so there is just r1.
+//  - Whether to look at all: f'(Ti) is the least slope of f on T > 0; when
+//    it is >= 0, f is increasing and f(Ti) says which part holds the root.
+// Each run stops when it leaves its region (no root there) or converges (a
+// relative step below 1e-6 for Halley, 1e-9 for Newton: the error after it
+// is ~1e-18); a bisection on [0, bound] is the safety net should both fail
+// to rounding. About 3 polynomial evaluations per call in practice.
 // The caller evaluates its own (cancellation-free) J at the candidates: the
 // k-form above is only used for the roots.
 #ifndef KINOPLAN_STEERING_DOUBLE_INTEGRATOR_FREE_TIME_H_

@@ -1,7 +1,7 @@
 // steer: the optimal free-final-time steering between two states, as one
 // JSON line.
 //
-//   bazel run //tools:steer -- --system=double_integrator_2d --mode=full \
+//   bazel run //tools:steer -- --system=double_integrator_2d --mode=full
 //       --from=0,0,1,0 --to=3,4,0,0 [--control_weight=1,1] [--time_weight=1]
 //   {"cost":...,"tf":...,"final_state":[px,py,vx,vy]}
 //
