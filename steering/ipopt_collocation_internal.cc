@@ -22,6 +22,14 @@ double Finite(double bound) {
   return bound;
 }
 
+// Fixed maximum sizes: nothing allocates in the evaluation loops.
+using RowVec = Eigen::Matrix<double, 1, Eigen::Dynamic, Eigen::RowMajor, 1, kMaxStateDim>;
+using StateBlock = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor,
+                                 kMaxStateDim, kMaxStateDim>;
+using ControlStateBlock = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic,
+                                        Eigen::ColMajor, kMaxControlDim, kMaxStateDim>;
+using ControlBlock = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor,
+                                   kMaxControlDim, kMaxControlDim>;
 using LocalMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor,
                                   3 * kMaxStateDim + 2 * kMaxControlDim + 1,
                                   3 * kMaxStateDim + 2 * kMaxControlDim + 1>;
@@ -203,26 +211,28 @@ void HermiteSimpsonTranscription::HessianValues(const double* z, double sigma,
       d2f_->WeightedHessian(*x, *u, *mu, &W);
       H.block(off, off, P, P) += h * W;
       system_.Jacobians(*x, *u, &A, &B);
-      const Eigen::RowVectorXd gx = (A.transpose() * *mu).transpose() / N_;
-      const Eigen::RowVectorXd gu = (B.transpose() * *mu).transpose() / N_;
+      const RowVec gx = (A.transpose() * *mu).transpose() / N_;
+      const RowVec gu = (B.transpose() * *mu).transpose() / N_;
       add_pair(ctf, off, gx);
       add_pair(ctf, off + n, gu);
     }
     // Midpoint: (xm, um) with um = (u_k + u_k1) / 2, so d um / d u_k = I / 2.
     {
       d2f_->WeightedHessian(xm, um, mu_m, &W);
-      const Eigen::MatrixXd Wxx = W.topLeftCorner(n, n);
-      const Eigen::MatrixXd Wux = W.bottomLeftCorner(m, n);
-      const Eigen::MatrixXd Wuu = W.bottomRightCorner(m, m);
+      const StateBlock Wxx = W.topLeftCorner(n, n);
+      const ControlStateBlock Wux = W.bottomLeftCorner(m, n);
+      const ControlBlock Wuu = W.bottomRightCorner(m, m);
       H.block(cxm, cxm, n, n) += h * Wxx;
-      add_pair(cuk, cxm, ((0.5 * h) * Wux).eval());
-      add_pair(cuk1, cxm, ((0.5 * h) * Wux).eval());
+      const ControlStateBlock half_wux = (0.5 * h) * Wux;
+      const ControlBlock quarter_wuu = (0.25 * h) * Wuu;
+      add_pair(cuk, cxm, half_wux);
+      add_pair(cuk1, cxm, half_wux);
       H.block(cuk, cuk, m, m) += (0.25 * h) * Wuu;
       H.block(cuk1, cuk1, m, m) += (0.25 * h) * Wuu;
-      add_pair(cuk1, cuk, ((0.25 * h) * Wuu).eval());
+      add_pair(cuk1, cuk, quarter_wuu);
       system_.Jacobians(xm, um, &A, &B);
-      const Eigen::RowVectorXd gx = (A.transpose() * mu_m).transpose() / N_;
-      const Eigen::RowVectorXd gu = (B.transpose() * mu_m).transpose() / (2.0 * N_);
+      const RowVec gx = (A.transpose() * mu_m).transpose() / N_;
+      const RowVec gu = (B.transpose() * mu_m).transpose() / (2.0 * N_);
       add_pair(ctf, cxm, gx);
       add_pair(ctf, cuk, gu);
       add_pair(ctf, cuk1, gu);
