@@ -99,3 +99,18 @@ sh_test(
         ":merge_dataset",
     ],
 )
+
+sh_test(
+    name = "train_eval_test",
+    srcs = ["train_eval_test.sh"],
+    args = [
+        "$(rootpath :gen_dataset)",
+        "$(rootpath :train)",
+        "$(rootpath :eval_controller)",
+    ],
+    data = [
+        ":eval_controller",
+        ":gen_dataset",
+        ":train",
+    ],
+)

@@ -276,10 +276,11 @@ int Run() {
     t["final_train_loss"] = s->final_train_loss;
     t["train_samples"] = s->train_samples;
     t["validation_samples"] = s->validation_samples;
-    t["wall_s"] = s->wall_s;
     t["stop_reason"] = s->stop_reason;
+    // No wall time in the files: same flags and data, same bytes.
     meta["training"] = t;
     meta_by_net[which] = meta;
+    t["wall_s"] = s->wall_s;
     summary_json[names[which]] = t;
   }
   if (absl::Status s = SaveCarPffModels(out_dir, models, meta_by_net[0].dump(),

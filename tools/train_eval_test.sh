@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# train and eval_controller end to end on a tiny data set (30 trajectories):
+#  - train writes both model files and ends with one JSON line; same seed,
+#    same files, byte for byte (training is deterministic);
+#  - eval_controller's last line is one JSON object with the keys;
+#  - bad input exits 2 with a message (missing data set, corrupted model).
+set -euo pipefail
+GEN="$1"
+TRAIN="$2"
+EVAL="$3"
+T="${TEST_TMPDIR:-$(mktemp -d)}"
+
+"$GEN" --system=kinematic_car --count=30 --seed=3 --progress_s=0 --out="$T/d.kpds" >/dev/null 2>&1
+ARGS=(--dataset="$T/d.kpds" --epochs=3 --controller_hidden=16,16 --cost_hidden=16 --seed=5)
+"$TRAIN" "${ARGS[@]}" --out="$T/m1" >"$T/train1.txt"
+"$TRAIN" "${ARGS[@]}" --out="$T/m2" --threads=1 >/dev/null
+grep -q "^\[controller\] epoch 3/3 .*val .*ETA" "$T/train1.txt" || { echo "no progress line"; cat "$T/train1.txt"; exit 1; }
+tail -n 1 "$T/train1.txt" | grep -q '"cost_to_go":' || { echo "no JSON summary"; exit 1; }
+for f in controller.kpnn cost_to_go.kpnn; do
+  [[ -s "$T/m1/$f" ]] || { echo "missing $f"; exit 1; }
+  cmp "$T/m1/$f" "$T/m2/$f" || { echo "$f differs between runs with the same seed"; exit 1; }
+done
+
+"$EVAL" --model="$T/m1" --count=20 --cost_count=2 --seed=1 >"$T/eval.txt"
+last=$(tail -n 1 "$T/eval.txt")
+for key in within_tolerance_fraction median_final_error p95_final_error median_cost_ratio \
+    median_cost_to_go_ratio; do
+  echo "$last" | grep -q "\"$key\":" || { echo "eval JSON lacks $key: $last"; exit 1; }
+done
+
+set +e
+"$TRAIN" --dataset="$T/nope.kpds" --out="$T/m3" >/dev/null 2>"$T/err1"
+rc1=$?
+printf 'X' | dd of="$T/m1/controller.kpnn" bs=1 seek=100 conv=notrunc 2>/dev/null
+"$EVAL" --model="$T/m1" --count=5 >/dev/null 2>"$T/err2"
+rc2=$?
+set -e
+[[ $rc1 -eq 2 ]] || { echo "missing data set: exit $rc1"; exit 1; }
+[[ $rc2 -eq 2 ]] || { echo "corrupted model: exit $rc2"; exit 1; }
+grep -q "nope.kpds" "$T/err1" || { echo "message does not name the file"; cat "$T/err1"; exit 1; }
+grep -q "controller.kpnn.*checksum" "$T/err2" || { echo "bad message"; cat "$T/err2"; exit 1; }
+echo PASS
