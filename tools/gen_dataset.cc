@@ -5,6 +5,7 @@
 //       --out=/work/artifacts/car_pff_10400.kpds
 //   ... --resume                 continue an interrupted run (FILE.partial)
 //   ... --shard=2/8              only shard 2 of 8 (merge with //tools:merge_dataset)
+//   ... --explain=17             solve trajectory 17 alone, print every attempt
 //
 // Trajectory i (0 <= i < count) starts at a state drawn uniformly from the
 // ranges (--x_range, --y_range, --theta_range, --v_range) with a generator
@@ -77,6 +78,9 @@ ABSL_FLAG(int, workers, 0, "Worker processes (0: one per online core)");
 ABSL_FLAG(bool, resume, false, "Continue FILE.partial of an interrupted run");
 ABSL_FLAG(std::string, shard, "0/1", "i/n: generate only shard i of n (index range)");
 ABSL_FLAG(double, progress_s, 1.0, "Seconds between progress lines on stderr (0: none)");
+ABSL_FLAG(int64_t, explain, -1,
+          "Solve only trajectory i in this process and print its start and every attempt "
+          "(guess, Ipopt status, iterations, cost, end error) as JSON; writes no file");
 ABSL_FLAG(int64_t, debug_abort_after, -1,
           "Testing only: after this many records, write half of the next one and _exit(9)");
 
@@ -285,7 +289,7 @@ int Run() {
   const int64_t count = absl::GetFlag(FLAGS_count);
   if (count < 0) Usage("--count must be >= 0");
   const std::string out = ResolvePath(absl::GetFlag(FLAGS_out));
-  if (out.empty()) Usage("--out is required");
+  if (out.empty() && absl::GetFlag(FLAGS_explain) < 0) Usage("--out is required");
   int shard = 0, shards = 1;
   {
     std::vector<std::string> p = absl::StrSplit(absl::GetFlag(FLAGS_shard), '/');
@@ -345,6 +349,38 @@ int Run() {
       options.intervals, options.tolerance, options.random_guesses,
       options.samples_per_interval, options.resimulation_max_step, options.bound_tolerance);
   if (absl::Status s = ValidateDatasetHeader(h); !s.ok()) Usage(std::string(s.message()));
+
+  if (const int64_t i = absl::GetFlag(FLAGS_explain); i >= 0) {
+    if (static_cast<uint64_t>(i) >= h.count) Usage("--explain must be < --count");
+    auto solver = IpoptCollocation::Create(car, cost, options);
+    if (!solver.ok()) Usage(std::string(solver.status().message()));
+    const StateVector x0 = SampleStart(h, i);
+    absl::StatusOr<CollocationResult> r = (*solver)->Solve(
+        CollocationProblem::Partial(car, x0, Eigen::Vector2d(h.goal[0], h.goal[1])));
+    if (!r.ok()) {
+      std::cerr << "gen_dataset: " << r.status().message() << "\n";
+      return kExitUsage;
+    }
+    nlohmann::json attempts = nlohmann::json::array();
+    for (const CollocationAttempt& a : r->attempts) {
+      attempts.push_back({{"guess", a.guess}, {"ipopt_status", a.ipopt_status},
+                          {"converged", a.converged}, {"iterations", a.iterations},
+                          {"objective", a.objective}, {"cost", a.cost},
+                          {"end_error", a.end_error}, {"bound_violation", a.bound_violation},
+                          {"accepted", a.accepted}});
+    }
+    nlohmann::json j = {{"index", i},
+                        {"initial_state", {x0[0], x0[1], x0[2], x0[3]}},
+                        {"status", CollocationStatusName(r->status)},
+                        {"reason", r->FailureReason()},
+                        {"message", r->message},
+                        {"cost", r->cost},
+                        {"tf", r->tf},
+                        {"guess", r->guess},
+                        {"attempts", attempts}};
+    std::cout << j.dump() << std::endl;
+    return r->ok() ? 0 : kExitNothingSolved;
+  }
 
   // Open the output.
   std::unique_ptr<DatasetWriter> writer;
@@ -431,6 +467,7 @@ int Run() {
 
   // Collect in index order.
   std::map<std::string, int64_t> failures_by_reason;
+  std::map<std::string, std::vector<uint64_t>> failure_examples;  // first indices per reason
   int64_t failures = 0, written = 0;
   std::vector<double> solve_ms;
   const double progress_s = absl::GetFlag(FLAGS_progress_s);
@@ -470,6 +507,8 @@ int Run() {
     } else {
       ++failures;
       ++failures_by_reason[m.bytes];
+      std::vector<uint64_t>& ex = failure_examples[m.bytes];
+      if (ex.size() < 10) ex.push_back(m.index);
     }
     const auto now = std::chrono::steady_clock::now();
     if (progress_s > 0 &&
@@ -505,11 +544,14 @@ int Run() {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   nlohmann::json reasons = nlohmann::json::object();
   for (const auto& [reason, n] : failures_by_reason) reasons[reason] = n;
+  nlohmann::json examples = nlohmann::json::object();
+  for (const auto& [reason, ex] : failure_examples) examples[reason] = ex;
   nlohmann::json j = {
       {"written", written_before + written},
       {"written_this_run", written},
       {"failures", failures},
       {"failures_by_reason", reasons},
+      {"failure_examples", examples},  // indices, for --explain
       {"attempted_this_run", pending.size()},
       {"first_index", h.first_index},
       {"end_index", h.end_index},

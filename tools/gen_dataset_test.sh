@@ -66,6 +66,12 @@ rc=$?
 set -e
 [[ $rc -eq 2 ]] && grep -q "flip.kpds" "$T/flip.err" || { echo "flipped byte accepted"; cat "$T/flip.err"; exit 1; }
 
+# --explain re-solves one trajectory and reports every attempt.
+"$GEN" "${COMMON[@]}" --explain=3 >"$T/explain.json"
+grep -q '"attempts":\[{"accepted":' "$T/explain.json" || { echo "no attempts"; cat "$T/explain.json"; exit 1; }
+grep -q '"guess":"forward"' "$T/explain.json" && grep -q '"guess":"reverse"' "$T/explain.json" \
+  || { echo "both guesses not reported"; exit 1; }
+
 # Bad flags.
 set +e
 "$GEN" --system=unicycle --count=2 --out="$T/x.kpds" 2>/dev/null; rc1=$?
