@@ -108,10 +108,13 @@ cc_library(
 cc_binary(
     name = "mlp_benchmark",
     srcs = ["mlp_benchmark.cc"],
+    data = ["//models:car"],
     deps = [
         ":car_model",
         ":mlp",
         ":trainer",
+        "//dynamics:kinematic_car",
+        "//steering:learned_pff_steering",
         "//third_party:benchmark_main",
         "//third_party:eigen",
     ],
@@ -122,4 +125,14 @@ sh_test(
     srcs = ["benchmark_smoke_test.sh"],
     args = ["$(location :mlp_benchmark)"],
     data = [":mlp_benchmark"],
+)
+
+cc_test(
+    name = "car_model_test",
+    srcs = ["car_model_test.cc"],
+    deps = [
+        ":car_model",
+        ":mlp_io",
+        "//third_party:gtest_main",
+    ],
 )

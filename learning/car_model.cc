@@ -1,5 +1,11 @@
 #include "learning/car_model.h"
 
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+
 #include <nlohmann/json.hpp>
 
 #include "absl/strings/str_cat.h"
@@ -123,6 +129,61 @@ absl::Status SaveCarPffModels(const std::string& dir, const CarPffModels& models
     return s;
   }
   return SaveMlp(absl::StrCat(dir, "/", kCarCostToGoFile), cost_to_go);
+}
+
+double CarModelConditions::max_radius() const {
+  return std::max(0.0, std::min({-sample_lower[0], sample_upper[0], -sample_lower[1],
+                                 sample_upper[1]}));
+}
+
+CarModelConditions ModelConditions(const CarPffModels& models) {
+  CarModelConditions c;
+  const nlohmann::json meta = nlohmann::json::parse(models.controller_metadata, nullptr, false);
+  if (meta.is_discarded() || !meta.is_object()) return c;
+  const auto read = [&](const char* key, auto* v) {
+    if (!meta.contains(key) || !meta[key].is_array() ||
+        meta[key].size() != static_cast<size_t>(v->size())) {
+      return;
+    }
+    for (Eigen::Index i = 0; i < v->size(); ++i) {
+      if (meta[key][i].is_number()) (*v)[i] = meta[key][i].get<double>();
+    }
+  };
+  read("sample_lower", &c.sample_lower);
+  read("sample_upper", &c.sample_upper);
+  read("control_weight", &c.control_weight);
+  if (meta.contains("time_weight") && meta["time_weight"].is_number()) {
+    c.time_weight = meta["time_weight"].get<double>();
+  }
+  return c;
+}
+
+absl::StatusOr<std::string> FindShippedCarModels() {
+  namespace fs = std::filesystem;
+  std::vector<std::string> tried;
+  const auto has_models = [&](const fs::path& dir) {
+    tried.push_back(dir.string());
+    std::error_code ec;
+    return fs::exists(dir / kCarControllerFile, ec) && fs::exists(dir / kCarCostToGoFile, ec);
+  };
+  if (has_models("models/car")) return std::string("models/car");
+  char exe[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", exe, sizeof exe - 1);
+  if (n > 0) {
+    exe[n] = '\0';
+    const fs::path runfiles = fs::path(std::string(exe) + ".runfiles") / "kinoplan" / "models" / "car";
+    if (has_models(runfiles)) return runfiles.string();
+  }
+  for (const char* var : {"RUNFILES_DIR", "TEST_SRCDIR"}) {
+    const char* root = std::getenv(var);
+    if (root == nullptr) continue;
+    const fs::path dir = fs::path(root) / "kinoplan" / "models" / "car";
+    if (has_models(dir)) return dir.string();
+  }
+  std::string where;
+  for (const std::string& t : tried) where += " " + t;
+  return absl::NotFoundError(
+      absl::StrCat("the shipped car models (//models:car) were not found; tried:", where));
 }
 
 }  // namespace kinoplan

@@ -88,6 +88,26 @@ struct CarPffModels {
   std::string cost_to_go_metadata;
 };
 
+// What the models were trained for, from the controller's metadata (as
+// written by //tools:train); fields missing from the metadata keep these
+// defaults (the ranges and the scenarios' unit weights).
+struct CarModelConditions {
+  Eigen::Vector4d sample_lower{-4, -4, -M_PI, -2};  // initial-state ranges of the data set
+  Eigen::Vector4d sample_upper{4, 4, M_PI, 2};
+  double time_weight = 1.0;                          // running cost of the data set
+  Eigen::Vector2d control_weight{1, 1};
+  // Largest target distance covered for every heading: the radius of the
+  // largest disc around the goal inside the sampled (x, y) box.
+  double max_radius() const;
+};
+CarModelConditions ModelConditions(const CarPffModels& models);
+
+// The shipped models (//models:car): "models/car" under the working
+// directory (bazel run, tests), else in this binary's runfiles
+// (/proc/self/exe + ".runfiles/kinoplan/models/car"), else under
+// $RUNFILES_DIR / $TEST_SRCDIR. NotFound naming the places tried.
+absl::StatusOr<std::string> FindShippedCarModels();
+
 // Loads DIR/controller.kpnn and DIR/cost_to_go.kpnn; refuses (naming the
 // file) wrong kinds, shapes that do not fit the features, or files that
 // disagree on the features.

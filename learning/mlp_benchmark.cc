@@ -16,9 +16,11 @@
 #include <Eigen/Core>
 
 #include "benchmark/benchmark.h"
+#include "dynamics/kinematic_car.h"
 #include "learning/car_model.h"
 #include "learning/mlp.h"
 #include "learning/trainer.h"
+#include "steering/learned_pff_steering.h"
 
 namespace kinoplan {
 namespace {
@@ -152,6 +154,38 @@ void BM_TrainEpoch(benchmark::State& state) {
   ReportFlops(state, 6.0 * Net(CarControllerSizes()).multiply_adds() * n * 0.9);
 }
 BENCHMARK(BM_TrainEpoch)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+
+// One full rollout of the learned SteerPartial (controller every 0.05 s, 5
+// RK4 steps per hold) from a fixed state to a target 3 m away, with the
+// shipped models (//models:car) when present, else untrained networks of
+// the same shape (same work per step, but the rollout length differs).
+void BM_Rollout(benchmark::State& state) {
+  absl::StatusOr<CarPffModels> models = LoadCarPffModels("models/car");
+  if (!models.ok()) {
+    CarPffModels m;
+    m.controller = Net(CarControllerSizes());
+    m.cost_to_go = Net(CarCostToGoSizes());
+    models = m;
+    state.SetLabel("untrained networks");
+  }
+  KinematicCar car;
+  RunningCost cost{1.0, ControlVector::Ones(2)};
+  auto steer = LearnedPffSteering::Create(car, cost, *models);
+  StateVector from(4);
+  from << 0.0, 0.0, 0.5, 1.0;
+  const Eigen::Vector2d to(-1.0, 2.8);
+  Edge edge;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize((*steer)->SteerPartial(from, to, &edge));
+  }
+  state.counters["duration_s"] = edge.duration;
+  state.counters["end_error"] = edge.end_error;
+  state.counters["samples"] = edge.trajectory.size();
+  // FLOPs of the controller passes only (one per hold interval).
+  const double holds = std::ceil(edge.duration / 0.05);
+  ReportFlops(state, 2.0 * models->controller.multiply_adds() * holds);
+}
+BENCHMARK(BM_Rollout)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace kinoplan
