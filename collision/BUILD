@@ -96,3 +96,31 @@ sh_test(
         "//data:scenarios",
     ],
 )
+
+# Seeded random scenarios (random obstacles, start and goal in opposite
+# corners) for the many-environments experiments (//tools:random_envs).
+cc_library(
+    name = "random_scenario",
+    srcs = ["random_scenario.cc"],
+    hdrs = ["random_scenario.h"],
+    deps = [
+        ":collision_checker",
+        ":geometry",
+        ":scenario",
+        "//third_party:absl_status",
+        "//third_party:absl_strings",
+        "//third_party:eigen",
+    ],
+)
+
+cc_test(
+    name = "random_scenario_test",
+    size = "small",
+    srcs = ["random_scenario_test.cc"],
+    deps = [
+        ":collision_checker",
+        ":random_scenario",
+        ":scenario",
+        "//third_party:gtest_main",
+    ],
+)
