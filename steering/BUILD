@@ -268,6 +268,7 @@ cc_test(
     name = "learned_pff_steering_test",
     size = "small",
     srcs = ["learned_pff_steering_test.cc"],
+    data = ["//models:car"],
     deps = [
         ":learned_pff_steering",
         "//dynamics:kinematic_car",

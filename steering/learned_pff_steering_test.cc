@@ -167,5 +167,34 @@ TEST(LearnedSteeringTest, RefusesModelsThatDoNotFit) {
   EXPECT_FALSE(LearnedPffSteering::Create(car, Cost(), RandomModels(7, 1.0), bad).ok());
 }
 
+// The shipped models (//models:car): from states across the training ranges
+// the rollout ends within the goal tolerance, its cost close to the
+// cost-to-go network's estimate, and the trajectory is still exact.
+TEST(LearnedSteeringTest, ShippedModelsReachTheirTargets) {
+  absl::StatusOr<std::string> dir = FindShippedCarModels();
+  ASSERT_TRUE(dir.ok()) << dir.status();
+  absl::StatusOr<CarPffModels> models = LoadCarPffModels(*dir);
+  ASSERT_TRUE(models.ok()) << models.status();
+  KinematicCar car;
+  RunningCost cost{1.0, ControlVector::Ones(2)};
+  auto steer = LearnedPffSteering::Create(car, cost, *models);
+  ASSERT_TRUE(steer.ok()) << steer.status();
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> pos(-3.5, 3.5), th(-M_PI, M_PI), v(-2, 2);
+  int within = 0;
+  for (int trial = 0; trial < 50; ++trial) {
+    const StateVector from = State(5 + pos(rng), -2 + pos(rng), th(rng), v(rng));
+    const Eigen::Vector2d to(5, -2);
+    Edge edge;
+    ASSERT_TRUE((*steer)->SteerPartial(from, to, &edge));
+    within += edge.end_error <= 0.3;
+    const double estimate = (*steer)->SegCostPartial(from, to);
+    EXPECT_NEAR(estimate, edge.cost, 0.15 * edge.cost + 0.2) << trial;
+    const std::vector<StateVector> xs = Resimulate(car, edge.trajectory, 0.01);
+    EXPECT_LT((xs.back() - edge.end_state).cwiseAbs().maxCoeff(), 1e-9);
+  }
+  EXPECT_GE(within, 49);
+}
+
 }  // namespace
 }  // namespace kinoplan
