@@ -3,6 +3,8 @@
 # Kino-RRT*), plus the independent solution check.
 package(default_visibility = ["//visibility:public"])
 
+exports_files(glob(["testdata/*.json"]))
+
 cc_library(
     name = "problem",
     srcs = ["problem.cc"],
@@ -255,4 +257,25 @@ cc_test(
         ":test_problem",
         "//third_party:gtest_main",
     ],
+)
+
+cc_binary(
+    name = "planner_benchmark",
+    testonly = True,
+    srcs = ["planner_benchmark.cc"],
+    data = ["//data:scenarios"],
+    deps = [
+        ":fmt_star",
+        ":kino_rrt_star",
+        ":test_problem",
+        "//third_party:benchmark_main",
+    ],
+)
+
+sh_test(
+    name = "planner_benchmark_smoke_test",
+    size = "small",
+    srcs = ["planner_benchmark_smoke_test.sh"],
+    args = ["$(location :planner_benchmark)"],
+    data = [":planner_benchmark"],
 )

@@ -291,7 +291,7 @@ void FmtStar::DoSolve(const PlanningProblem& problem, const Termination& termina
     if (open.empty()) {
       result->status = PlannerStatus::kNoSolution;
       result->message = absl::StrFormat(
-          "no solution: the open set emptied after %d expansions (%d of %d samples reached, "
+          "the open set emptied after %d expansions (%d of %d samples reached, "
           "r = %.4g); the goal is unreachable at this sampling",
           expansions, tree.size() - 1, n, r);
       return;

@@ -73,7 +73,7 @@ struct FmtStarOptions {
   // Connection radius r on the position; 0 = the default rule (header).
   double radius = 0.0;
   // eta of the default rule, r = (1 + eta) * 2 (1/d)^(1/d) ... ; > 0.
-  double radius_eta = 0.5;
+  double radius_eta = 1.0;
   // Cap on r (the default rule and an explicit radius alike); > 0.
   double max_radius = std::numeric_limits<double>::infinity();
   // A partial-state edge is kept only if it ends within this distance of its

@@ -335,7 +335,7 @@ void KinoRrtStar::DoSolve(const PlanningProblem& problem, const Termination& ter
   } else {
     result->status = PlannerStatus::kNoSolution;
     result->message = absl::StrFormat(
-        "no solution after %d iterations (%d nodes): the goal was not reached", it, tree.size());
+        "%d iterations (%d nodes) did not reach the goal", it, tree.size());
   }
 }
 

@@ -52,7 +52,7 @@ struct KinoRrtStarOptions {
   // (connection_radius.h, d = 2, free area), re-evaluated every iteration.
   double radius = 0.0;
   // eta of the default rule; > 0.
-  double radius_eta = 0.5;
+  double radius_eta = 1.0;
   // Cap on the radius; > 0.
   double max_radius = std::numeric_limits<double>::infinity();
   // A PFF edge is kept only if it ends within this distance of its target; > 0.

@@ -127,7 +127,9 @@ TEST_P(PlannerContractTest, TimeLimitIsHonoured) {
   stop.time_limit_s = 0.02;
   const PlannerResult r = MakePlanner(planner_name, 1000000, seed)->Solve(p->problem, stop);
   EXPECT_NE(r.status, PlannerStatus::kInvalidInput) << r.message;
-  if (!r.solved()) EXPECT_EQ(r.status, PlannerStatus::kTimedOut) << r.message;
+  if (!r.solved()) {
+    EXPECT_EQ(r.status, PlannerStatus::kTimedOut) << r.message;
+  }
   // 10^6 samples take seconds; the limit must stop sampling and search alike.
   EXPECT_LT(r.stats.total_s, 0.5);
 }

@@ -114,3 +114,126 @@ sh_test(
         ":train",
     ],
 )
+
+# --- plan, fmt_pff, fmt_star, kino_rrt_star, compare (planning): planners on
+# scenario files; result.json, plan.svg, compare.csv/svg.
+cc_library(
+    name = "problem_factory",
+    srcs = ["problem_factory.cc"],
+    hdrs = ["problem_factory.h"],
+    deps = [
+        "//collision:collision_checker",
+        "//collision:scenario",
+        "//dynamics:double_integrator",
+        "//dynamics:system",
+        "//planning:problem",
+        "//steering",
+        "//steering:double_integrator_steering",
+        "//third_party:absl_status",
+        "//third_party:absl_strings",
+    ],
+)
+
+cc_library(
+    name = "svg",
+    srcs = ["svg.cc"],
+    hdrs = ["svg.h"],
+    deps = [
+        "//collision:scenario",
+        "//dynamics:system",
+        "//planning:planner",
+        "//third_party:absl_strings",
+    ],
+)
+
+cc_library(
+    name = "flag_check",
+    srcs = ["flag_check.cc"],
+    hdrs = ["flag_check.h"],
+    deps = ["//third_party:absl_flags"],
+)
+
+cc_library(
+    name = "plan_lib",
+    srcs = ["plan_lib.cc"],
+    hdrs = ["plan_lib.h"],
+    deps = [
+        "//collision:scenario",
+        "//planning:fmt_star",
+        "//planning:kino_rrt_star",
+        "//planning:planner",
+        "//third_party:absl_status",
+        "//third_party:absl_strings",
+        "//third_party:json",
+    ],
+)
+
+cc_library(
+    name = "plan_main",
+    srcs = ["plan_main.cc"],
+    hdrs = ["plan_main.h"],
+    deps = [
+        ":flag_check",
+        ":plan_lib",
+        ":problem_factory",
+        ":svg",
+        "//base:atomic_file",
+        "//collision:scenario",
+        "//planning:solution_check",
+        "//third_party:absl_flags",
+        "//third_party:absl_strings",
+    ],
+)
+
+[cc_binary(
+    name = name,
+    srcs = [name + ".cc"],
+    deps = [":plan_main"],
+) for name in [
+    "plan",
+    "fmt_pff",
+    "fmt_star",
+    "kino_rrt_star",
+]]
+
+cc_binary(
+    name = "compare",
+    srcs = ["compare.cc"],
+    deps = [
+        ":flag_check",
+        ":plan_lib",
+        ":problem_factory",
+        ":svg",
+        "//base:atomic_file",
+        "//collision:scenario",
+        "//planning:solution_check",
+        "//third_party:absl_flags",
+        "//third_party:absl_strings",
+    ],
+)
+
+sh_test(
+    name = "plan_test",
+    size = "medium",
+    srcs = ["plan_test.sh"],
+    args = [
+        "$(rootpath :plan)",
+        "$(rootpath :fmt_pff)",
+        "$(rootpath :fmt_star)",
+        "$(rootpath :kino_rrt_star)",
+        "$(rootpath :compare)",
+        "$(rootpath //data:scenarios/di_forest.json)",
+        "$(rootpath //data:scenarios/di_walls.json)",
+        "$(rootpath //planning:testdata/di_enclosed.json)",
+    ],
+    data = [
+        ":compare",
+        ":fmt_pff",
+        ":fmt_star",
+        ":kino_rrt_star",
+        ":plan",
+        "//data:scenarios/di_forest.json",
+        "//data:scenarios/di_walls.json",
+        "//planning:testdata/di_enclosed.json",
+    ],
+)

@@ -1,0 +1,73 @@
+// FMT*PFF, kinodynamic FMT* and Kino-RRT* on di_forest at fixed sample
+// counts: wall time per Solve and the share of it in SegCost, steering,
+// neighbour search and edge (collision) checks.
+//
+//   bazel run --config=bench //planning:planner_benchmark
+#include <memory>
+#include <string>
+
+#include "benchmark/benchmark.h"
+#include "planning/fmt_star.h"
+#include "planning/kino_rrt_star.h"
+#include "planning/test_problem.h"
+
+namespace kinoplan {
+namespace {
+
+TestProblem& Forest() {
+  static TestProblem* p = LoadTestProblem("data/scenarios/di_forest.json").release();
+  return *p;
+}
+
+void Report(benchmark::State& state, const PlannerStats& s, double cost, double solved) {
+  const double total = s.total_s > 0 ? s.total_s : 1;
+  state.counters["segcost_%"] = 100 * s.segcost_s / total;
+  state.counters["steer_%"] = 100 * s.steer_s / total;
+  state.counters["neighbor_%"] = 100 * s.neighbor_s / total;
+  state.counters["collision_%"] = 100 * s.collision_s / total;
+  state.counters["segcost_evals"] = s.segcost_evaluations;
+  state.counters["steer_calls"] = s.steer_calls;
+  state.counters["cost"] = cost;
+  state.counters["solved"] = solved;
+}
+
+void Run(benchmark::State& state, Planner& planner) {
+  PlannerStats last;
+  double cost = 0, solved = 0;
+  for (auto _ : state) {
+    PlannerResult r = planner.Solve(Forest().problem, Termination{});
+    last = r.stats;
+    cost = r.cost;
+    solved = r.solved();
+    benchmark::DoNotOptimize(r.cost);
+  }
+  Report(state, last, cost, solved);
+}
+
+void BM_FmtPff(benchmark::State& state) {
+  FmtStarOptions o = FmtStarOptions::Pff();
+  o.num_samples = static_cast<int>(state.range(0));
+  FmtStar planner(o);
+  Run(state, planner);
+}
+
+void BM_Fmt(benchmark::State& state) {
+  FmtStarOptions o = FmtStarOptions::Full();
+  o.num_samples = static_cast<int>(state.range(0));
+  FmtStar planner(o);
+  Run(state, planner);
+}
+
+void BM_KinoRrtStar(benchmark::State& state) {
+  KinoRrtStarOptions o;
+  o.max_iterations = static_cast<int>(state.range(0));
+  KinoRrtStar planner(o);
+  Run(state, planner);
+}
+
+BENCHMARK(BM_FmtPff)->Arg(500)->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Fmt)->Arg(500)->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_KinoRrtStar)->Arg(500)->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace kinoplan

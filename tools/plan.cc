@@ -1,0 +1,4 @@
+// //tools:plan — see tools/plan_main.h for the flags and exit codes.
+#include "tools/plan_main.h"
+
+int main(int argc, char** argv) { return kinoplan::PlanMain(argc, argv, ""); }

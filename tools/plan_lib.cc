@@ -1,0 +1,131 @@
+#include "tools/plan_lib.h"
+
+#include <cmath>
+#include <cstdlib>
+
+#include "absl/strings/str_cat.h"
+#include "planning/fmt_star.h"
+#include "planning/kino_rrt_star.h"
+
+namespace kinoplan {
+
+absl::Status PlanRequest::Validate() const {
+  if (planner != "fmt_pff" && planner != "fmt" && planner != "kino_rrt_star") {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "--planner: unknown planner \"", planner, "\" (fmt_pff, fmt or kino_rrt_star)"));
+  }
+  if (samples < 1) {
+    return absl::InvalidArgumentError(absl::StrCat("--samples: must be >= 1, got ", samples));
+  }
+  if (!(radius >= 0) || !std::isfinite(radius)) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("--radius: must be finite and >= 0 (0 = default), got ", radius));
+  }
+  if (!(time_limit_s > 0)) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("--time_limit: must be > 0 seconds, got ", time_limit_s));
+  }
+  if (!(steer_tolerance > 0) || !std::isfinite(steer_tolerance)) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("--steer_tolerance: must be finite and > 0, got ", steer_tolerance));
+  }
+  if (!(max_radius > 0)) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("--max_radius: must be > 0, got ", max_radius));
+  }
+  return absl::OkStatus();
+}
+
+Termination PlanRequest::MakeTermination() const {
+  Termination t;
+  t.time_limit_s = time_limit_s;
+  return t;
+}
+
+absl::StatusOr<std::unique_ptr<Planner>> MakePlanner(const PlanRequest& r) {
+  if (absl::Status s = r.Validate(); !s.ok()) return s;
+  if (r.planner == "kino_rrt_star") {
+    KinoRrtStarOptions o;
+    o.max_iterations = r.samples;
+    o.seed = r.seed;
+    o.radius = r.radius;
+    o.steer_tolerance = r.steer_tolerance;
+    o.max_radius = r.max_radius;
+    if (absl::Status s = o.Validate(); !s.ok()) return s;
+    return std::unique_ptr<Planner>(new KinoRrtStar(o));
+  }
+  FmtStarOptions o = r.planner == "fmt" ? FmtStarOptions::Full() : FmtStarOptions::Pff();
+  o.num_samples = r.samples;
+  o.seed = r.seed;
+  o.radius = r.radius;
+  o.steer_tolerance = r.steer_tolerance;
+  o.max_radius = r.max_radius;
+  if (absl::Status s = o.Validate(); !s.ok()) return s;
+  return std::unique_ptr<Planner>(new FmtStar(o));
+}
+
+nlohmann::json TrajectoryJson(const Trajectory& traj) {
+  nlohmann::json t = nlohmann::json::array(), x = nlohmann::json::array(),
+                 u = nlohmann::json::array();
+  for (int i = 0; i < traj.size(); ++i) {
+    t.push_back(traj.t[i]);
+    x.push_back(std::vector<double>(traj.x[i].data(), traj.x[i].data() + traj.x[i].size()));
+    u.push_back(std::vector<double>(traj.u[i].data(), traj.u[i].data() + traj.u[i].size()));
+  }
+  return {{"t", t}, {"x", x}, {"u", u}};
+}
+
+nlohmann::json ResultJson(const PlanRequest& request, const Scenario& scenario,
+                          const PlannerResult& r, const absl::Status& check) {
+  nlohmann::json j;
+  j["format"] = "kinoplan.result/1";
+  j["scenario"] = scenario.name;
+  j["scenario_file"] = scenario.path;
+  j["planner"] = request.planner;
+  j["seed"] = request.seed;
+  j["samples"] = request.samples;
+  j["radius"] = r.radius;
+  j["status"] = PlannerStatusName(r.status);
+  j["message"] = r.message;
+  j["solved"] = r.solved();
+  j["cost"] = r.solved() ? nlohmann::json(r.cost) : nlohmann::json(nullptr);
+  j["tree_size"] = r.tree.size();
+  j["solution"] = TrajectoryJson(r.solution);
+  j["solution_check"] = r.solved() ? (check.ok() ? std::string("ok") : std::string(check.message()))
+                                   : std::string("not solved");
+  nlohmann::json anytime = nlohmann::json::array();
+  nlohmann::json anytime_times = nlohmann::json::array();
+  for (const AnytimeEntry& e : r.anytime) {
+    anytime.push_back({{"iteration", e.iteration}, {"cost", e.cost}});
+    anytime_times.push_back(e.time_s);
+  }
+  j["anytime"] = anytime;
+  const PlannerStats& s = r.stats;
+  j["counters"] = {{"samples", s.samples},
+                   {"segcost_evaluations", s.segcost_evaluations},
+                   {"segcost_batches", s.segcost_batches},
+                   {"steer_calls", s.steer_calls},
+                   {"steer_failures", s.steer_failures},
+                   {"steer_rejected_error", s.steer_rejected_error},
+                   {"neighbor_queries", s.neighbor_queries},
+                   {"edge_checks", s.edge_checks},
+                   {"edges_in_collision", s.edges_in_collision},
+                   {"edges_out_of_bounds", s.edges_out_of_bounds},
+                   {"rewires", s.rewires},
+                   {"goal_connections", s.goal_connections}};
+  // Timings: the only fields that differ between identical runs.
+  j["planning_time_s"] = s.total_s;
+  j["timing"] = {{"segcost_s", s.segcost_s},     {"steer_s", s.steer_s},
+                 {"neighbor_s", s.neighbor_s},   {"collision_s", s.collision_s},
+                 {"total_s", s.total_s},         {"anytime_time_s", anytime_times}};
+  return j;
+}
+
+std::string ResolveUserPath(const std::string& path) {
+  if (path.empty() || path[0] == '/') return path;
+  const char* wd = std::getenv("BUILD_WORKING_DIRECTORY");
+  if (wd == nullptr || *wd == '\0') return path;
+  return absl::StrCat(wd, "/", path);
+}
+
+}  // namespace kinoplan

@@ -1,0 +1,124 @@
+#include "tools/plan_main.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <limits>
+#include <string>
+
+#include "absl/flags/flag.h"
+#include "absl/flags/parse.h"
+#include "absl/flags/reflection.h"
+#include "absl/flags/usage.h"
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+#include "base/atomic_file.h"
+#include "collision/scenario.h"
+#include "planning/solution_check.h"
+#include "tools/flag_check.h"
+#include "tools/plan_lib.h"
+#include "tools/problem_factory.h"
+#include "tools/svg.h"
+
+ABSL_FLAG(std::string, scenario, "", "scenario file (kinoplan.scenario/1)");
+ABSL_FLAG(std::string, planner, "", "fmt_pff | fmt | kino_rrt_star");
+ABSL_FLAG(int, samples, 1000, "FMT*: number of samples; Kino-RRT*: iterations");
+ABSL_FLAG(uint64_t, seed, 1, "seed of the planner's random generator");
+ABSL_FLAG(double, radius, 0.0, "connection radius; 0 = the FMT* rule (planning/connection_radius.h)");
+ABSL_FLAG(double, max_radius, std::numeric_limits<double>::infinity(), "cap on the radius");
+ABSL_FLAG(double, time_limit, std::numeric_limits<double>::infinity(),
+          "wall-clock budget in seconds");
+ABSL_FLAG(double, steer_tolerance, 0.3, "inexact PFF edges must end this close to their sample");
+ABSL_FLAG(std::string, model_dir, "", "learned steering models (systems that need them)");
+ABSL_FLAG(std::string, out, "", "output directory for result.json and plan.svg");
+
+namespace kinoplan {
+namespace {
+
+int Bad(const std::string& message) {
+  std::cerr << "error: " << message << "\n";
+  return 2;
+}
+
+}  // namespace
+
+int PlanMain(int argc, char** argv, const std::string& fixed_planner) {
+  absl::SetProgramUsageMessage(
+      "plan --scenario=FILE --planner=fmt_pff|fmt|kino_rrt_star --samples=N --seed=S "
+      "[--radius=R] [--time_limit=S] --out=DIR");
+  CheckFlagsOrExit2(argc, argv);
+  const std::vector<char*> positional = absl::ParseCommandLine(argc, argv);
+  if (positional.size() > 1) return Bad(absl::StrCat("unexpected argument ", positional[1]));
+
+  PlanRequest req;
+  req.planner = absl::GetFlag(FLAGS_planner);
+  if (!fixed_planner.empty()) {
+    if (!req.planner.empty() && req.planner != fixed_planner) {
+      return Bad(absl::StrCat("--planner=", req.planner, " contradicts this binary, which runs ",
+                              fixed_planner));
+    }
+    req.planner = fixed_planner;
+  }
+  if (req.planner.empty()) return Bad("--planner is required (fmt_pff, fmt or kino_rrt_star)");
+  req.samples = absl::GetFlag(FLAGS_samples);
+  req.seed = absl::GetFlag(FLAGS_seed);
+  req.radius = absl::GetFlag(FLAGS_radius);
+  req.max_radius = absl::GetFlag(FLAGS_max_radius);
+  req.time_limit_s = absl::GetFlag(FLAGS_time_limit);
+  req.steer_tolerance = absl::GetFlag(FLAGS_steer_tolerance);
+  if (absl::Status s = req.Validate(); !s.ok()) return Bad(std::string(s.message()));
+  const std::string scenario_path = ResolveUserPath(absl::GetFlag(FLAGS_scenario));
+  const std::string out = ResolveUserPath(absl::GetFlag(FLAGS_out));
+  if (scenario_path.empty()) return Bad("--scenario is required");
+  if (out.empty()) return Bad("--out is required");
+
+  absl::StatusOr<Scenario> scenario = LoadScenario(scenario_path);
+  if (!scenario.ok()) return Bad(std::string(scenario.status().message()));
+  ProblemFactoryOptions fo;
+  fo.model_dir = ResolveUserPath(absl::GetFlag(FLAGS_model_dir));
+  absl::StatusOr<std::unique_ptr<PlanningSetup>> setup = MakePlanningSetup(*scenario, fo);
+  if (!setup.ok()) return Bad(std::string(setup.status().message()));
+  absl::StatusOr<std::unique_ptr<Planner>> planner = MakePlanner(req);
+  if (!planner.ok()) return Bad(std::string(planner.status().message()));
+
+  const PlannerResult result = (*planner)->Solve((*setup)->problem, req.MakeTermination());
+  if (result.status == PlannerStatus::kInvalidInput) {
+    return Bad(absl::StrCat(scenario_path, ": ", result.message));
+  }
+  absl::Status check = absl::OkStatus();
+  if (result.solved()) {
+    check = CheckSolution((*setup)->problem, *(*setup)->exact_checker, result.solution,
+                          result.cost);
+  }
+
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec) return Bad(absl::StrCat("--out: cannot create ", out, ": ", ec.message()));
+  const nlohmann::json j = ResultJson(req, *scenario, result, check);
+  if (absl::Status s = WriteFileAtomically(out + "/result.json", j.dump(1) + "\n"); !s.ok()) {
+    return Bad(std::string(s.message()));
+  }
+  const std::string title = absl::StrFormat(
+      "%s  %s  n=%d seed=%d  %s  cost %.4g  %.3g s", scenario->name, req.planner, req.samples,
+      req.seed, PlannerStatusName(result.status), result.cost, result.stats.total_s);
+  if (absl::Status s = WriteFileAtomically(out + "/plan.svg",
+                                           PlanSvg(*scenario, *(*setup)->system, result, title));
+      !s.ok()) {
+    return Bad(std::string(s.message()));
+  }
+  std::printf("%s: %s, cost %.6g, time %.4f s, tree %d nodes, r = %.4g -> %s\n",
+              req.planner.c_str(), PlannerStatusName(result.status), result.cost,
+              result.stats.total_s, result.tree.size(), result.radius, out.c_str());
+  if (!check.ok()) {
+    std::cerr << "BUG: the solution failed the independent check: " << check.message() << "\n";
+    return 1;
+  }
+  if (!result.solved()) {
+    std::cerr << "no solution (" << PlannerStatusName(result.status) << "): " << result.message << "\n";
+    return 3;
+  }
+  return 0;
+}
+
+}  // namespace kinoplan

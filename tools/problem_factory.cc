@@ -1,0 +1,86 @@
+#include "tools/problem_factory.h"
+
+#include <cmath>
+#include <utility>
+
+#include "absl/strings/str_cat.h"
+#include "dynamics/double_integrator.h"
+#include "steering/double_integrator_steering.h"
+
+namespace kinoplan {
+namespace {
+
+std::string Where(const Scenario& s) { return s.path.empty() ? s.name : s.path; }
+
+// The scenario's `limits` as System bounds (DI: each velocity component,
+// each control component).
+Bounds DoubleIntegratorBounds(const Scenario& s) {
+  Bounds b = Bounds::Unbounded(4, 2);
+  if (s.velocity_limits) {
+    for (int i = 2; i < 4; ++i) {
+      b.state_lower[i] = (*s.velocity_limits)[0];
+      b.state_upper[i] = (*s.velocity_limits)[1];
+    }
+  }
+  for (size_t i = 0; i < s.control_limits.size() && i < 2; ++i) {
+    b.control_lower[i] = s.control_limits[i][0];
+    b.control_upper[i] = s.control_limits[i][1];
+  }
+  return b;
+}
+
+}  // namespace
+
+absl::Status ProblemFactoryOptions::Validate() const {
+  if (!(collision_margin >= 0) || !std::isfinite(collision_margin)) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("collision_margin: must be finite and >= 0, got ", collision_margin));
+  }
+  return absl::OkStatus();
+}
+
+absl::StatusOr<std::unique_ptr<PlanningSetup>> MakePlanningSetup(
+    const Scenario& scenario, const ProblemFactoryOptions& options) {
+  if (absl::Status s = options.Validate(); !s.ok()) return s;
+  auto setup = std::make_unique<PlanningSetup>();
+  setup->scenario = scenario;
+  const RunningCost cost{scenario.time_weight, scenario.control_weight};
+  PlanningProblem& p = setup->problem;
+
+  if (scenario.system == "double_integrator_2d") {
+    auto di = std::make_unique<DoubleIntegrator2D>(DoubleIntegratorBounds(scenario));
+    absl::StatusOr<std::unique_ptr<DoubleIntegrator2DSteering>> steering =
+        DoubleIntegrator2DSteering::Create(*di, cost);
+    if (!steering.ok()) {
+      return absl::InvalidArgumentError(
+          absl::StrCat(Where(scenario), ": cost: ", steering.status().message()));
+    }
+    setup->steering = std::move(*steering);
+    setup->system = std::move(di);
+  } else if (scenario.system == "kinematic_car") {
+    // The learned PFF steering of the car plugs in here (issue 6).
+    return absl::UnimplementedError(absl::StrCat(
+        Where(scenario), ": system: kinematic_car planning is not available yet (its learned "
+                         "steering is not built into this tool)"));
+  } else {
+    return absl::InvalidArgumentError(
+        absl::StrCat(Where(scenario), ": system: unknown system \"", scenario.system, "\""));
+  }
+
+  setup->planner_checker = std::make_unique<CollisionChecker>(scenario, options.collision_margin);
+  setup->exact_checker = std::make_unique<CollisionChecker>(scenario, 0.0);
+  p.system = setup->system.get();
+  p.steering = setup->steering.get();
+  p.collision = setup->planner_checker.get();
+  p.cost = cost;
+  p.start = scenario.start;
+  p.goal_position = scenario.goal_position;
+  p.goal_tolerance = scenario.goal_tolerance;
+  if (scenario.goal_state) p.goal_state = StateVector(*scenario.goal_state);
+  if (absl::Status s = p.Validate(); !s.ok()) {
+    return absl::InvalidArgumentError(absl::StrCat(Where(scenario), ": ", s.message()));
+  }
+  return setup;
+}
+
+}  // namespace kinoplan
