@@ -70,7 +70,8 @@ struct Arc {
       return;
     }
     const double cells = std::ceil(duration / max_dt * (1.0 - 1e-12));
-    const int n = std::max(1, static_cast<int>(std::min(cells, 1e8)));
+    KINOPLAN_CHECK(cells <= 1e8) << "sampling " << cells << " cells";
+    const int n = std::max(1, static_cast<int>(cells));
     out->t.reserve(n + 1);
     out->x.reserve(n + 1);
     out->u.reserve(n + 1);

@@ -49,6 +49,10 @@
 
 namespace kinoplan::di {
 
+// The closed forms solve a rescaled problem when max(k1, |k2|, k3) exceeds
+// this, so that no power of T in f overflows (for w within 1e+-100).
+inline constexpr double kRescaleAbove = 1e100;
+
 // The local minimisers of J on T > 0 (one or two, ascending).
 struct FreeTimeCandidates {
   double time[2] = {0.0, 0.0};

@@ -34,10 +34,13 @@
 //
 // Special cases: p0 == p1 on the fixed axes (exactly) gives cost 0, T = 0
 // and the end state `from`; w <= 0 otherwise gives +inf (no optimum, see
-// double_integrator_tpbvp.h).
+// double_integrator_tpbvp.h), as does non-finite input. Scale: as in
+// double_integrator_tpbvp.h (huge problems are solved rescaled).
 #ifndef KINOPLAN_STEERING_DOUBLE_INTEGRATOR_PFF_H_
 #define KINOPLAN_STEERING_DOUBLE_INTEGRATOR_PFF_H_
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include <Eigen/Core>
@@ -62,23 +65,21 @@ double PffCostAtTime(const typename DoubleIntegrator<D>::State& from,
   return w * T + 3.0 * energy / (T * T * T);
 }
 
-// The optimal cost (and, if non-null, arrival time) from `from` to the
-// position `target` of the first K axes; +inf when there is none (w <= 0).
-// No allocation: the planners' hot loop.
-template <int D, int K = D>
+namespace internal {
+
+template <int D, int K>
 double PffCost(const typename DoubleIntegrator<D>::State& from,
                const Eigen::Matrix<double, K, 1>& target,
-               const typename DoubleIntegrator<D>::Control& r, double w,
-               double* duration = nullptr) {
+               const typename DoubleIntegrator<D>::Control& r, double w, double* duration,
+               bool may_rescale) {
   static_assert(K >= 1 && K <= D, "fixed axes");
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  if (duration != nullptr) *duration = kInf;
   if (from.template head<K>() == target) {
     if (duration != nullptr) *duration = 0.0;
     return 0.0;
   }
-  if (!(w > 0.0)) {
-    if (duration != nullptr) *duration = std::numeric_limits<double>::infinity();
-    return std::numeric_limits<double>::infinity();
-  }
+  if (!(w > 0.0)) return kInf;
   double k1 = 0.0, k2 = 0.0, k3 = 0.0;
   for (int i = 0; i < K; ++i) {
     const double a = target[i] - from[i];
@@ -87,8 +88,29 @@ double PffCost(const typename DoubleIntegrator<D>::State& from,
     k2 -= 6.0 * r[i] * a * v;
     k1 += 3.0 * r[i] * v * v;
   }
+  if (!(k1 <= kRescaleAbove && std::abs(k2) <= kRescaleAbove && k3 <= kRescaleAbove)) {
+    // Huge distances or speeds (or NaN): solve the problem with positions /
+    // lam^2 and velocities / lam, whose J and T are those of this one / lam.
+    if (!may_rescale) return kInf;
+    double lam = 0.0;
+    for (int i = 0; i < K; ++i) {
+      lam = std::max({lam, std::sqrt(std::abs(target[i] - from[i])), std::abs(from[D + i])});
+    }
+    if (!(lam > 0.0 && lam < kInf)) return kInf;
+    typename DoubleIntegrator<D>::State f = from;
+    Eigen::Matrix<double, K, 1> p = target;
+    f.template head<D>() /= lam;
+    f.template head<D>() /= lam;
+    f.template tail<D>() /= lam;
+    p /= lam;
+    p /= lam;
+    double T = kInf;
+    const double J = PffCost<D, K>(f, p, r, w, &T, false);
+    if (duration != nullptr) *duration = lam * T;
+    return lam * J;
+  }
   const FreeTimeCandidates c = FreeTimeLocalMinima(w, k1, k2, k3);
-  double best = std::numeric_limits<double>::infinity(), best_t = best;
+  double best = kInf, best_t = kInf;
   for (int j = 0; j < c.count; ++j) {
     if (!(c.time[j] > 0.0)) continue;
     const double J = PffCostAtTime<D, K>(from, target, r, w, c.time[j]);
@@ -99,6 +121,19 @@ double PffCost(const typename DoubleIntegrator<D>::State& from,
   }
   if (duration != nullptr) *duration = best_t;
   return best;
+}
+
+}  // namespace internal
+
+// The optimal cost (and, if non-null, arrival time) from `from` to the
+// position `target` of the first K axes; +inf when there is none (w <= 0,
+// non-finite input). No allocation: the planners' hot loop.
+template <int D, int K = D>
+double PffCost(const typename DoubleIntegrator<D>::State& from,
+               const Eigen::Matrix<double, K, 1>& target,
+               const typename DoubleIntegrator<D>::Control& r, double w,
+               double* duration = nullptr) {
+  return internal::PffCost<D, K>(from, target, r, w, duration, true);
 }
 
 // The minimum-energy arc for the fixed arrival time T > 0; arc.to is the

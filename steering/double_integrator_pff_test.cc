@@ -230,5 +230,40 @@ TYPED_TEST(PffTest, LargeAndTinyDistances) {
   }
 }
 
+TYPED_TEST(PffTest, HugeProblemsAreSolvedRescaled) {
+  constexpr int D = TypeParam::D, K = TypeParam::K;
+  std::mt19937_64 rng(9);
+  for (double sigma : {1e40, 1e80, 1e140}) {
+    for (int trial = 0; trial < 50; ++trial) {
+      const auto p = RandomProblem<D, K>(rng);
+      double T = 0, Ts = 0;
+      const double J = PffCost<D, K>(p.x0, p.p1, p.r, p.w, &T);
+      auto x0 = p.x0;
+      x0.template head<D>() *= sigma * sigma;
+      x0.template tail<D>() *= sigma;
+      const Eigen::Matrix<double, K, 1> p1 = (sigma * sigma) * p.p1;
+      if (!x0.allFinite() || !p1.allFinite()) continue;
+      const double Js = PffCost<D, K>(x0, p1, p.r, p.w, &Ts);
+      EXPECT_NEAR(Js / sigma, J, 1e-11 * J) << sigma;
+      EXPECT_NEAR(Ts / sigma, T, 1e-9 * T) << sigma;
+      const Arc<D> arc = SolvePff<D, K>(x0, p1, p.r, p.w);
+      EXPECT_EQ(arc.cost, Js);
+      EXPECT_EQ(arc.to.template head<K>(), p1);
+    }
+  }
+}
+
+TYPED_TEST(PffTest, NonFiniteInputIsInfeasible) {
+  constexpr int D = TypeParam::D, K = TypeParam::K;
+  std::mt19937_64 rng(10);
+  auto p = RandomProblem<D, K>(rng);
+  p.p1[0] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ((PffCost<D, K>(p.x0, p.p1, p.r, p.w)), std::numeric_limits<double>::infinity());
+  p.p1[0] = 0.0;
+  p.x0[D] = std::numeric_limits<double>::infinity();
+  EXPECT_EQ((PffCost<D, K>(p.x0, p.p1, p.r, p.w)), std::numeric_limits<double>::infinity());
+  EXPECT_FALSE((SolvePff<D, K>(p.x0, p.p1, p.r, p.w).feasible()));
+}
+
 }  // namespace
 }  // namespace kinoplan::di

@@ -23,7 +23,8 @@
 // integral of the running cost along the samples. from == to (PFF: same
 // position) gives a one-sample edge of cost 0 and duration 0.
 //
-// The system's bounds are NOT enforced: the closed forms are unconstrained
+// Steer* returns false for an edge longer than kMaxEdgeSamples * sample_dt
+// (only absurd distances get there). The system's bounds are NOT enforced: the closed forms are unconstrained
 // (collision and bound checks are the planners' business). With
 // cost.time_weight == 0 there is no optimal arrival time: SegCost* return
 // +inf and Steer* false (except from == to).
@@ -90,6 +91,10 @@ class DoubleIntegratorSteering final : public Steering {
   bool supports_full() const override { return true; }
   const DoubleIntegratorSteeringOptions& options() const { return options_; }
 
+  // Steer* gives up (returns false) on edges that would need more samples
+  // than this (T > kMaxEdgeSamples * sample_dt); SegCost* still answers.
+  static constexpr int kMaxEdgeSamples = 1 << 20;
+
   // Fixed-size entry points for callers that know the model (no conversion).
   double PffCost(const State& from, const Eigen::Vector2d& to, double* duration) const {
     return di::PffCost<D, 2>(from, to, r_, w_, duration);
@@ -129,6 +134,7 @@ class DoubleIntegratorSteering final : public Steering {
 
   bool Fill(const di::Arc<D>& arc, Edge* edge) const {
     if (!arc.feasible()) return false;
+    if (arc.duration > kMaxEdgeSamples * options_.sample_dt) return false;
     arc.Sample(options_.sample_dt, &edge->trajectory);
     edge->end_state = arc.to;
     edge->cost = arc.cost;

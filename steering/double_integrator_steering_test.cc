@@ -186,6 +186,26 @@ TYPED_TEST(DiSteeringTest, NoTimeCostIsInfeasible) {
   EXPECT_FALSE(steer.SteerPartial(from, to.head<2>(), &edge));
 }
 
+TYPED_TEST(DiSteeringTest, AbsurdlyLongEdgesAreRefused) {
+  // Rest to rest over 1e12: T = sqrt(6e12) ~ 2.4e6 s, more than
+  // kMaxEdgeSamples samples at 0.05 s. SegCost still answers.
+  constexpr int D = TypeParam::D;
+  DoubleIntegrator<D> di;
+  DoubleIntegratorSteering<D> steer(di, MakeCost<D>(1.0, 1.0));
+  const StateVector from = StateVector::Zero(2 * D);
+  StateVector to = from;
+  to[0] = 1e12;
+  double T = 0;
+  EXPECT_NEAR(steer.SegCostFull(from, to, &T), 8e6 / std::sqrt(6.0), 1e-3);
+  EXPECT_NEAR(T, std::sqrt(6e12), 1e-6);
+  Edge edge;
+  EXPECT_FALSE(steer.SteerFull(from, to, &edge));
+  EXPECT_FALSE(steer.SteerPartial(from, to.head<2>(), &edge));
+  to[0] = 1e4;  // T ~ 245 s: 4899 samples
+  EXPECT_TRUE(steer.SteerFull(from, to, &edge));
+  EXPECT_EQ(edge.trajectory.size(), 4900);
+}
+
 TEST(DiSteeringOptionsTest, BadInputIsAStatus) {
   DoubleIntegrator2D di;
   RunningCost cost{1.0, ControlVector::Ones(2)};

@@ -34,12 +34,18 @@
 //  - w <= 0 and x0 != x1: +inf. Without a time cost the infimum is 0 as
 //    T -> inf (reached at a finite T only by pure coasting targets), so there
 //    is no optimum to return; planners need w > 0.
-//  - Distances so small that 12 r a^2 underflows (|a| < ~1e-150) are not
-//    supported; everything else is scale-free (see the scaling identities in
-//    double_integrator_tpbvp_test.cc).
+//  - Scale: J and T obey exact scaling identities (tested): positions x s^2
+//    and velocities x s give J x s and T x s. Problems whose k's exceed
+//    kRescaleAbove (distances beyond ~1e90, speeds beyond ~1e45) are solved
+//    rescaled, so nothing overflows; non-finite input gives +inf. Position
+//    differences so small that 12 r a^2 underflows (|a| < ~1e-150) may lose
+//    a coasting arrival time (the cost returned is still the exact cost of
+//    the returned T).
 #ifndef KINOPLAN_STEERING_DOUBLE_INTEGRATOR_TPBVP_H_
 #define KINOPLAN_STEERING_DOUBLE_INTEGRATOR_TPBVP_H_
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include <Eigen/Core>
@@ -66,21 +72,20 @@ double TpbvpCostAtTime(const typename DoubleIntegrator<D>::State& from,
   return w * T + energy / T;
 }
 
-// The optimal cost (and, if non-null, arrival time) from `from` to `to`;
-// +inf when there is none (w <= 0). No allocation: the planners' hot loop.
+namespace internal {
+
 template <int D>
 double TpbvpCost(const typename DoubleIntegrator<D>::State& from,
                  const typename DoubleIntegrator<D>::State& to,
-                 const typename DoubleIntegrator<D>::Control& r, double w,
-                 double* duration = nullptr) {
+                 const typename DoubleIntegrator<D>::Control& r, double w, double* duration,
+                 bool may_rescale) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  if (duration != nullptr) *duration = kInf;
   if (from == to) {
     if (duration != nullptr) *duration = 0.0;
     return 0.0;
   }
-  if (!(w > 0.0)) {
-    if (duration != nullptr) *duration = std::numeric_limits<double>::infinity();
-    return std::numeric_limits<double>::infinity();
-  }
+  if (!(w > 0.0)) return kInf;
   double k1 = 0.0, k2 = 0.0, k3 = 0.0;
   for (int i = 0; i < D; ++i) {
     const double a = to[i] - from[i];
@@ -90,8 +95,30 @@ double TpbvpCost(const typename DoubleIntegrator<D>::State& from,
     k2 -= 12.0 * r[i] * a * s;
     k1 += r[i] * (3.0 * s * s + dv * dv);
   }
+  if (!(k1 <= kRescaleAbove && std::abs(k2) <= kRescaleAbove && k3 <= kRescaleAbove)) {
+    // Huge distances or speeds (or NaN): solve the problem with positions /
+    // lam^2 and velocities / lam, whose J and T are those of this one / lam.
+    if (!may_rescale) return kInf;
+    double lam = 0.0;
+    for (int i = 0; i < D; ++i) {
+      lam = std::max({lam, std::sqrt(std::abs(to[i] - from[i])), std::abs(from[D + i]),
+                      std::abs(to[D + i])});
+    }
+    if (!(lam > 0.0 && lam < kInf)) return kInf;
+    typename DoubleIntegrator<D>::State f = from, t = to;
+    f.template head<D>() /= lam;
+    f.template head<D>() /= lam;
+    t.template head<D>() /= lam;
+    t.template head<D>() /= lam;
+    f.template tail<D>() /= lam;
+    t.template tail<D>() /= lam;
+    double T = kInf;
+    const double J = TpbvpCost<D>(f, t, r, w, &T, false);
+    if (duration != nullptr) *duration = lam * T;
+    return lam * J;
+  }
   const FreeTimeCandidates c = FreeTimeLocalMinima(w, k1, k2, k3);
-  double best = std::numeric_limits<double>::infinity(), best_t = best;
+  double best = kInf, best_t = kInf;
   for (int j = 0; j < c.count; ++j) {
     if (!(c.time[j] > 0.0)) continue;
     const double J = TpbvpCostAtTime<D>(from, to, r, w, c.time[j]);
@@ -102,6 +129,19 @@ double TpbvpCost(const typename DoubleIntegrator<D>::State& from,
   }
   if (duration != nullptr) *duration = best_t;
   return best;
+}
+
+}  // namespace internal
+
+// The optimal cost (and, if non-null, arrival time) from `from` to `to`;
+// +inf when there is none (w <= 0, non-finite input). No allocation: the
+// planners' hot loop.
+template <int D>
+double TpbvpCost(const typename DoubleIntegrator<D>::State& from,
+                 const typename DoubleIntegrator<D>::State& to,
+                 const typename DoubleIntegrator<D>::Control& r, double w,
+                 double* duration = nullptr) {
+  return internal::TpbvpCost<D>(from, to, r, w, duration, true);
 }
 
 // The minimum-energy arc for the fixed arrival time T > 0 (cost includes w T).

@@ -220,5 +220,44 @@ TYPED_TEST(TpbvpTest, LargeAndTinyDistances) {
   }
 }
 
+TYPED_TEST(TpbvpTest, HugeProblemsAreSolvedRescaled) {
+  // Beyond kRescaleAbove the k's would overflow the quartic; the identity
+  // J(s^2 p, s v) = s J(p, v), T -> s T, must still hold.
+  constexpr int D = TypeParam::D;
+  std::mt19937_64 rng(9);
+  for (double sigma : {1e40, 1e80, 1e140}) {
+    for (int trial = 0; trial < 50; ++trial) {
+      const Problem<D> p = RandomProblem<D>(rng);
+      double T = 0, Ts = 0;
+      const double J = TpbvpCost<D>(p.x0, p.x1, p.r, p.w, &T);
+      auto x0 = p.x0, x1 = p.x1;
+      x0.template head<D>() *= sigma * sigma;
+      x1.template head<D>() *= sigma * sigma;
+      x0.template tail<D>() *= sigma;
+      x1.template tail<D>() *= sigma;
+      if (!x0.allFinite() || !x1.allFinite()) continue;
+      const double Js = TpbvpCost<D>(x0, x1, p.r, p.w, &Ts);
+      EXPECT_NEAR(Js / sigma, J, 1e-11 * J) << sigma;
+      EXPECT_NEAR(Ts / sigma, T, 1e-9 * T) << sigma;
+      const Arc<D> arc = SolveTpbvp<D>(x0, x1, p.r, p.w);
+      EXPECT_EQ(arc.cost, Js);
+      const auto end = DoubleIntegrator<D>::PropagateExact(x0, arc.u0, arc.u1, arc.duration);
+      EXPECT_LT(ScaledErr(end, x1, std::max(x0.cwiseAbs().maxCoeff(), x1.cwiseAbs().maxCoeff())),
+                1e-9);
+    }
+  }
+}
+
+TYPED_TEST(TpbvpTest, NonFiniteInputIsInfeasible) {
+  constexpr int D = TypeParam::D;
+  std::mt19937_64 rng(10);
+  Problem<D> p = RandomProblem<D>(rng);
+  p.x0[1] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(TpbvpCost<D>(p.x0, p.x1, p.r, p.w), std::numeric_limits<double>::infinity());
+  p.x0[1] = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(TpbvpCost<D>(p.x0, p.x1, p.r, p.w), std::numeric_limits<double>::infinity());
+  EXPECT_FALSE(SolveTpbvp<D>(p.x0, p.x1, p.r, p.w).feasible());
+}
+
 }  // namespace
 }  // namespace kinoplan::di
