@@ -41,6 +41,7 @@ absl::Status IpoptCollocationOptions::Validate() const {
   if (max_iterations < 1) return bad(absl::StrCat("max_iterations = ", max_iterations, " must be >= 1"));
   if (!(max_cpu_seconds > 0)) return bad(absl::StrCat("max_cpu_seconds = ", max_cpu_seconds, " must be > 0"));
   if (!(guess_speed > 0)) return bad(absl::StrCat("guess_speed = ", guess_speed, " must be > 0"));
+  if (max_backoffs < 0) return bad(absl::StrCat("max_backoffs = ", max_backoffs, " must be >= 0"));
   if (random_guesses < 0) return bad(absl::StrCat("random_guesses = ", random_guesses, " must be >= 0"));
   if (print_level < 0 || print_level > 12) return bad(absl::StrCat("print_level = ", print_level, " must be in [0, 12]"));
   return absl::OkStatus();
@@ -154,11 +155,7 @@ class IpoptCollocationImpl {
 
   std::vector<CollocationGuess> DefaultGuesses(const CollocationProblem& p) const {
     std::vector<CollocationGuess> out;
-    if (dynamic_cast<const KinematicCar*>(&system_) != nullptr &&
-        std::find(p.terminal_indices.begin(), p.terminal_indices.end(), KinematicCar::kX) !=
-            p.terminal_indices.end() &&
-        std::find(p.terminal_indices.begin(), p.terminal_indices.end(), KinematicCar::kY) !=
-            p.terminal_indices.end()) {
+    if (IsCarPositionProblem(p)) {
       out.push_back(CarGuess(p, /*reverse=*/false));
       out.push_back(CarGuess(p, /*reverse=*/true));
     } else {
@@ -188,9 +185,11 @@ class IpoptCollocationImpl {
     const auto rank = [](const CollocationAttempt& a) {
       return a.accepted ? 0 : a.converged ? 1 : 2;
     };
-    const auto attempt = [&](const CollocationGuess& g) {
+    std::vector<CollocationGuess> tried;  // tried[i] produced attempts[i]
+    const auto attempt = [&](const CollocationGuess& g, double margin) {
       Trajectory traj;
-      result.attempts.push_back(SolveOne(p, g, &traj));
+      result.attempts.push_back(SolveOne(p, g, margin, &traj));
+      tried.push_back(g);
       const int i = static_cast<int>(result.attempts.size()) - 1;
       const CollocationAttempt& a = result.attempts.back();
       const bool better =
@@ -201,13 +200,48 @@ class IpoptCollocationImpl {
         best_traj = std::move(traj);
       }
     };
-    for (const CollocationGuess& g : guesses) attempt(g);
-    if (user_guesses == nullptr && !(best >= 0 && result.attempts[best].accepted)) {
-      std::mt19937_64 rng(options_.seed);
-      for (int r = 0; r < options_.random_guesses; ++r) {
-        attempt(RandomGuess(p, r, &rng));
-        if (result.attempts[best].accepted) break;
+    const auto accepted = [&] { return best >= 0 && result.attempts[best].accepted; };
+    // Bound back-off: when the cheapest converged attempt that meets the end
+    // tolerance is rejected only because the re-integrated state leaves its
+    // bounds between samples, re-solve its guess with the state bounds
+    // tightened by twice the excursion (cumulative, up to max_backoffs times).
+    const auto backoff = [&] {
+      int c = -1;
+      for (size_t i = 0; i < result.attempts.size(); ++i) {
+        const CollocationAttempt& a = result.attempts[i];
+        if (a.converged && a.end_error <= options_.max_end_error &&
+            (c < 0 || a.cost < result.attempts[c].cost)) {
+          c = static_cast<int>(i);
+        }
       }
+      if (c < 0 || result.attempts[c].accepted) return;
+      const CollocationGuess g = tried[c];
+      double margin = 0.0, excursion = result.attempts[c].bound_violation;
+      for (int round = 0; round < options_.max_backoffs; ++round) {
+        margin += 2.0 * excursion;
+        if (!std::isfinite(margin)) return;
+        CollocationGuess backed = g;
+        backed.name = absl::StrCat(g.name, "+backoff", round + 1);
+        attempt(backed, margin);
+        const CollocationAttempt& last = result.attempts.back();
+        if (last.accepted || !last.converged) return;
+        excursion = last.bound_violation;
+      }
+    };
+    for (const CollocationGuess& g : guesses) attempt(g, 0.0);
+    backoff();
+    if (user_guesses == nullptr && !accepted() && IsCarPositionProblem(p)) {
+      // Fast starts near the goal: brake to a stop first, then drive.
+      attempt(CarBrakeGuess(p, /*reverse=*/false), 0.0);
+      attempt(CarBrakeGuess(p, /*reverse=*/true), 0.0);
+      backoff();
+    }
+    if (user_guesses == nullptr && !accepted()) {
+      std::mt19937_64 rng(options_.seed);
+      for (int r = 0; r < options_.random_guesses && !accepted(); ++r) {
+        attempt(RandomGuess(p, r, &rng), 0.0);
+      }
+      backoff();
     }
     KINOPLAN_CHECK(best >= 0);
     const CollocationAttempt& a = result.attempts[best];
@@ -238,6 +272,16 @@ class IpoptCollocationImpl {
   }
 
  private:
+  // The car, with (at least) the end position fixed.
+  bool IsCarPositionProblem(const CollocationProblem& p) const {
+    const auto fixed = [&](int i) {
+      return std::find(p.terminal_indices.begin(), p.terminal_indices.end(), i) !=
+             p.terminal_indices.end();
+    };
+    return dynamic_cast<const KinematicCar*>(&system_) != nullptr && fixed(KinematicCar::kX) &&
+           fixed(KinematicCar::kY);
+  }
+
   double LineTf(const CollocationProblem& p) const {
     double d2 = 0.0;
     for (int i : system_.position_indices()) {
@@ -309,6 +353,63 @@ class IpoptCollocationImpl {
     return g;
   }
 
+  // Brake at a_max to a stop along the initial heading, then the straight
+  // line from the stop point to the target (heading towards it, or + pi).
+  CollocationGuess CarBrakeGuess(const CollocationProblem& p, bool reverse) const {
+    constexpr int X = KinematicCar::kX, Y = KinematicCar::kY, TH = KinematicCar::kTheta,
+                  V = KinematicCar::kV;
+    const int N = options_.intervals;
+    const Bounds& b = system_.bounds();
+    const StateVector& x0 = p.initial_state;
+    const double a_max = std::isfinite(b.control_upper[KinematicCar::kAccel])
+                             ? std::max(1e-3, b.control_upper[KinematicCar::kAccel])
+                             : 1.0;
+    const double v0 = x0[V], sgn = v0 >= 0 ? 1.0 : -1.0;
+    const double tb = std::abs(v0) / a_max;
+    const double c = std::cos(x0[TH]), s = std::sin(x0[TH]);
+    const double stop = 0.5 * v0 * tb;  // signed distance covered while braking
+    const double sx = x0[X] + stop * c, sy = x0[Y] + stop * s;
+    const double dx = p.terminal_state[X] - sx, dy = p.terminal_state[Y] - sy;
+    const double dist = std::hypot(dx, dy);
+    double psi = dist > 1e-9 ? std::atan2(dy, dx) : x0[TH];
+    if (reverse) psi += M_PI;
+    psi = x0[TH] + std::remainder(psi - x0[TH], 2.0 * M_PI);
+    const double tl = std::max(0.5, dist / options_.guess_speed);
+    const double tf = std::clamp(tb + tl, options_.tf_min, options_.tf_max);
+    const double t_line = std::max(1e-3, tf - tb);
+    const double v_line =
+        std::clamp((reverse ? -dist : dist) / t_line, b.state_lower[V], b.state_upper[V]);
+    CollocationGuess g;
+    g.name = reverse ? "brake+reverse" : "brake+forward";
+    g.tf = tf;
+    for (int k = 0; k <= N; ++k) {
+      const double t = tf * k / N;
+      StateVector x = x0;
+      ControlVector u = ControlVector::Zero(2);
+      if (t <= tb) {
+        const double along = v0 * t - 0.5 * sgn * a_max * t * t;
+        x[X] = x0[X] + along * c;
+        x[Y] = x0[Y] + along * s;
+        x[V] = v0 - sgn * a_max * t;
+        u[KinematicCar::kAccel] = -sgn * a_max;
+      } else {
+        const double tau = (t - tb) / t_line;
+        x[X] = sx + tau * dx;
+        x[Y] = sy + tau * dy;
+        x[TH] = x0[TH] + tau * (psi - x0[TH]);
+        x[V] = v_line;
+        u[KinematicCar::kOmega] = (psi - x0[TH]) / t_line;
+      }
+      const double frac = static_cast<double>(k) / N;
+      for (int i : p.terminal_indices) {
+        if (i != X && i != Y) x[i] = x0[i] + frac * (p.terminal_state[i] - x0[i]);
+      }
+      g.x.push_back(x);
+      g.u.push_back(system_.ClampControl(u));
+    }
+    return g;
+  }
+
   // A line guess with a random final time, random non-terminal components
   // and random controls within the bounds (where finite).
   CollocationGuess RandomGuess(const CollocationProblem& p, int r, std::mt19937_64* rng) const {
@@ -341,10 +442,11 @@ class IpoptCollocationImpl {
   }
 
   CollocationAttempt SolveOne(const CollocationProblem& p, const CollocationGuess& g,
-                              Trajectory* traj) {
+                              double state_margin, Trajectory* traj) {
     const int nv = tr_.num_variables();
     std::vector<double> lower(nv), upper(nv), start(nv);
-    tr_.VariableBounds(p, options_.tf_min, options_.tf_max, lower.data(), upper.data());
+    tr_.VariableBounds(p, options_.tf_min, options_.tf_max, state_margin, lower.data(),
+                       upper.data());
     tr_.Pack(g, start.data());
     for (int i = 0; i < nv; ++i) start[i] = std::clamp(start[i], lower[i], upper[i]);
     // A fresh TNLP and OptimizeTNLP every time (not ReOptimizeTNLP, which

@@ -53,8 +53,20 @@
 // speed) and a reversing one (heading + pi, negative speed); tf guess =
 // distance / guess_speed + 2 |v0| / a_max. Other systems: the straight line
 // in the state between x0 and the target. All default guesses are solved
-// and the cheapest accepted solution is kept; if none is accepted, up to
-// `random_guesses` random guesses (seeded from `seed`) are tried in turn.
+// and the cheapest accepted solution is kept. If none is accepted: for the
+// car, two "brake" guesses (brake at a_max to a stop along the initial
+// heading, then forward / reversing line to the target: fast starts near the
+// goal, where the line guesses are locally infeasible); then up to
+// `random_guesses` random guesses (seeded from `seed`) in turn.
+//
+// ## Bound back-off
+// The bounds hold at knots and midpoints; between them the re-integrated
+// state can overshoot a bound it rides (the car's speed is quadratic in t
+// there), typically by 1e-4..5e-4. When the cheapest converged attempt that
+// meets max_end_error is rejected only for such an excursion, its guess is
+// re-solved with the finite state bounds of x_1..x_N and the midpoints
+// tightened by twice the excursion (cumulative, up to max_backoffs times),
+// and the result competes with the other attempts.
 //
 // Not thread-safe, and not usable from two threads even with two instances:
 // Ipopt 3.11's MUMPS is not thread-safe. Parallelise with processes.
@@ -92,6 +104,7 @@ struct IpoptCollocationOptions {
   int max_iterations = 300;             // Ipopt `max_iter` per guess
   double max_cpu_seconds = 10.0;        // Ipopt `max_cpu_time` per guess
   double guess_speed = 1.0;             // car guess: cruise speed for the tf guess [m/s]
+  int max_backoffs = 2;                 // bound back-off re-solves (see below)
   int random_guesses = 4;               // fallback guesses when no default guess succeeds
   uint64_t seed = 1;                    // of the fallback guesses (fresh per Solve)
   int print_level = 0;                  // Ipopt `print_level` (0: silent)

@@ -259,15 +259,27 @@ void HermiteSimpsonTranscription::HessianValues(const double* z, double sigma,
 
 void HermiteSimpsonTranscription::VariableBounds(const CollocationProblem& problem,
                                                  double tf_min, double tf_max,
-                                                 double* lower, double* upper) const {
+                                                 double state_margin, double* lower,
+                                                 double* upper) const {
+  KINOPLAN_CHECK(state_margin >= 0);
   const Bounds& b = system_.bounds();
   for (int k = 0; k <= N_; ++k) {
     for (int i = 0; i < n_; ++i) {
-      lower[x_index(k) + i] = Finite(b.state_lower[i]);
-      upper[x_index(k) + i] = Finite(b.state_upper[i]);
+      double lo = Finite(b.state_lower[i]), hi = Finite(b.state_upper[i]);
+      if (std::isfinite(b.state_lower[i]) && std::isfinite(b.state_upper[i])) {
+        const double m = std::min(state_margin, 0.25 * (hi - lo));
+        lo += m;
+        hi -= m;
+      } else if (std::isfinite(b.state_lower[i])) {
+        lo += state_margin;
+      } else if (std::isfinite(b.state_upper[i])) {
+        hi -= state_margin;
+      }
+      lower[x_index(k) + i] = lo;
+      upper[x_index(k) + i] = hi;
       if (k < N_) {
-        lower[xm_index(k) + i] = Finite(b.state_lower[i]);
-        upper[xm_index(k) + i] = Finite(b.state_upper[i]);
+        lower[xm_index(k) + i] = lo;
+        upper[xm_index(k) + i] = hi;
       }
     }
     for (int i = 0; i < m_; ++i) {

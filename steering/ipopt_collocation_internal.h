@@ -63,8 +63,10 @@ class HermiteSimpsonTranscription {
 
   // Variable bounds of `problem` (fixed x_0, fixed terminal components,
   // the system's bounds elsewhere, tf in [tf_min, tf_max]); +-inf as +-1e20.
+  // Finite state bounds of x_1..x_N and the midpoints are tightened by
+  // `state_margin` (>= 0; the back-off against excursions between samples).
   void VariableBounds(const CollocationProblem& problem, double tf_min, double tf_max,
-                      double* lower, double* upper) const;
+                      double state_margin, double* lower, double* upper) const;
   // The decision vector of a guess (midpoint states = knot averages).
   void Pack(const CollocationGuess& guess, double* z) const;
 

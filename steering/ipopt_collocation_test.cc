@@ -215,6 +215,58 @@ TEST(IpoptCollocationTest, CarFullStateTpbvp) {
   EXPECT_LT((r->trajectory.x.back() - to).norm(), 1e-4);
 }
 
+// Start 2224 of the seed-1 data set: the speed rides its bound, and the
+// re-integrated speed overshoots it by 1e-4 between samples; the back-off
+// re-solve with tightened bounds is accepted at the same cost.
+TEST(IpoptCollocationTest, BoundBackoffRemovesExcursionsBetweenSamples) {
+  KinematicCar car;
+  const RunningCost cost = UnitCost(2);
+  auto solver = MakeSolver(car, cost);
+  const CollocationProblem p = CollocationProblem::Partial(
+      car, CarState(2.736842537054688, 3.1378108131682696, -0.45390434207517183,
+                    -1.429241838254328),
+      Eigen::Vector2d(0, 0));
+  absl::StatusOr<CollocationResult> r = solver->Solve(p);
+  ASSERT_TRUE(r.ok());
+  ExpectValidSolution(car, cost, p, *r, 1e-4);
+  EXPECT_NE(r->guess.find("+backoff"), std::string::npos) << r->guess;
+  double unbacked = 0;
+  for (const CollocationAttempt& a : r->attempts) {
+    if (a.guess == "forward") {
+      unbacked = a.cost;
+      EXPECT_GT(a.bound_violation, 1e-4);
+    }
+  }
+  EXPECT_NEAR(r->cost, unbacked, 1e-3 * unbacked);
+  for (const StateVector& x : r->trajectory.x) EXPECT_LE(std::abs(x[3]), 2.0 + 1e-9);
+  // Without the back-off, from the default guesses alone, the same start is
+  // a "bounds" failure.
+  IpoptCollocationOptions o;
+  o.max_backoffs = 0;
+  auto plain_solver = MakeSolver(car, cost, o);
+  absl::StatusOr<CollocationResult> plain =
+      plain_solver->SolveFrom(p, plain_solver->DefaultGuesses(p));
+  ASSERT_TRUE(plain.ok());
+  EXPECT_EQ(plain->status, CollocationStatus::kBoundsViolated);
+  EXPECT_EQ(plain->FailureReason(), "bounds");
+}
+
+// Start 2605 of the seed-1 data set: 0.3 m from the goal at 1.9 m/s. Both
+// line guesses end "locally infeasible"; the brake guesses solve it.
+TEST(IpoptCollocationTest, FastStartNearTheGoalIsSolvedByTheBrakeGuesses) {
+  KinematicCar car;
+  const RunningCost cost = UnitCost(2);
+  auto solver = MakeSolver(car, cost);
+  const CollocationProblem p = CollocationProblem::Partial(
+      car, CarState(0.26622991521182815, -0.16867890320337064, 2.819059596769293,
+                    1.8987999805263844),
+      Eigen::Vector2d(0, 0));
+  absl::StatusOr<CollocationResult> r = solver->Solve(p);
+  ASSERT_TRUE(r.ok());
+  ExpectValidSolution(car, cost, p, *r, 1e-4);
+  EXPECT_EQ(r->guess.rfind("brake", 0), 0u) << r->guess;
+}
+
 // --- Hand-solvable double-integrator cases ----------------------------------------
 
 // Rest to rest over a distance d, J = integral (1 + |u|^2): for fixed T the
@@ -272,7 +324,7 @@ TEST(IpoptCollocationTest, UnreachableGoalIsAFailureWithAReason) {
   EXPECT_NE(r->status, CollocationStatus::kSolved);
   EXPECT_FALSE(r->message.empty());
   EXPECT_NE(r->FailureReason(), "solved");
-  EXPECT_EQ(r->attempts.size(), 3u);  // forward, reverse, one random
+  EXPECT_EQ(r->attempts.size(), 5u);  // forward, reverse, brake x 2, one random
 }
 
 TEST(IpoptCollocationTest, CoarseTranscriptionFailsTheEndErrorCheck) {

@@ -343,10 +343,10 @@ int Run() {
   h.max_end_error = options.max_end_error;
   h.solver = absl::StrFormat(
       "ipopt 3.11 (MUMPS), Hermite-Simpson separated form, first-order-hold control, N=%d, "
-      "exact Hessian, tol=%g, guesses forward+reverse (cheaper kept) then up to %d random; "
-      "samples_per_interval=%d, states re-integrated with RK4 step <= %g s, canonical heading; "
-      "bound_tolerance=%g",
-      options.intervals, options.tolerance, options.random_guesses,
+      "exact Hessian, tol=%g, guesses forward+reverse (cheapest accepted kept), bound back-off "
+      "x%d, then brake+forward/reverse, then up to %d random; samples_per_interval=%d, states "
+      "re-integrated with RK4 step <= %g s, canonical heading; bound_tolerance=%g",
+      options.intervals, options.tolerance, options.max_backoffs, options.random_guesses,
       options.samples_per_interval, options.resimulation_max_step, options.bound_tolerance);
   if (absl::Status s = ValidateDatasetHeader(h); !s.ok()) Usage(std::string(s.message()));
 
