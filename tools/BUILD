@@ -121,14 +121,18 @@ cc_library(
     name = "problem_factory",
     srcs = ["problem_factory.cc"],
     hdrs = ["problem_factory.h"],
+    data = ["//models:car"],  # the car's default learned steering
     deps = [
         "//collision:collision_checker",
         "//collision:scenario",
         "//dynamics:double_integrator",
+        "//dynamics:kinematic_car",
         "//dynamics:system",
+        "//learning:car_model",
         "//planning:problem",
         "//steering",
         "//steering:double_integrator_steering",
+        "//steering:learned_pff_steering",
         "//third_party:absl_status",
         "//third_party:absl_strings",
     ],

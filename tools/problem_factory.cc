@@ -5,7 +5,10 @@
 
 #include "absl/strings/str_cat.h"
 #include "dynamics/double_integrator.h"
+#include "dynamics/kinematic_car.h"
+#include "learning/car_model.h"
 #include "steering/double_integrator_steering.h"
+#include "steering/learned_pff_steering.h"
 
 namespace kinoplan {
 namespace {
@@ -21,6 +24,21 @@ Bounds DoubleIntegratorBounds(const Scenario& s) {
       b.state_lower[i] = (*s.velocity_limits)[0];
       b.state_upper[i] = (*s.velocity_limits)[1];
     }
+  }
+  for (size_t i = 0; i < s.control_limits.size() && i < 2; ++i) {
+    b.control_lower[i] = s.control_limits[i][0];
+    b.control_upper[i] = s.control_limits[i][1];
+  }
+  return b;
+}
+
+// The car's `limits`: speed [lo, hi], controls [[omega], [a]]; defaults
+// |v|, |omega|, |a| <= 2.
+Bounds CarBounds(const Scenario& s) {
+  Bounds b = KinematicCar::DefaultBounds();
+  if (s.velocity_limits) {
+    b.state_lower[KinematicCar::kV] = (*s.velocity_limits)[0];
+    b.state_upper[KinematicCar::kV] = (*s.velocity_limits)[1];
   }
   for (size_t i = 0; i < s.control_limits.size() && i < 2; ++i) {
     b.control_lower[i] = s.control_limits[i][0];
@@ -58,10 +76,43 @@ absl::StatusOr<std::unique_ptr<PlanningSetup>> MakePlanningSetup(
     setup->steering = std::move(*steering);
     setup->system = std::move(di);
   } else if (scenario.system == "kinematic_car") {
-    // The learned PFF steering of the car plugs in here (issue 6).
-    return absl::UnimplementedError(absl::StrCat(
-        Where(scenario), ": system: kinematic_car planning is not available yet (its learned "
-                         "steering is not built into this tool)"));
+    // Learned PFF steering (steering/learned_pff_steering.h) with the models
+    // in options.model_dir, by default the shipped ones (//models:car).
+    std::string dir = options.model_dir;
+    if (dir.empty()) {
+      absl::StatusOr<std::string> shipped = FindShippedCarModels();
+      if (!shipped.ok()) {
+        return absl::InvalidArgumentError(
+            absl::StrCat(Where(scenario), ": ", shipped.status().message()));
+      }
+      dir = *shipped;
+    }
+    absl::StatusOr<CarPffModels> models = LoadCarPffModels(dir);
+    if (!models.ok()) {
+      return absl::InvalidArgumentError(
+          absl::StrCat(Where(scenario), ": car models: ", models.status().message()));
+    }
+    // The networks know one running cost: the one of their data set.
+    const CarModelConditions trained = ModelConditions(*models);
+    if (cost.control_weight.size() != 2 || trained.time_weight != cost.time_weight ||
+        trained.control_weight[0] != cost.control_weight[0] ||
+        trained.control_weight[1] != cost.control_weight[1]) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          Where(scenario), ": cost: the car models in ", dir, " were trained for time_weight ",
+          trained.time_weight, " and control_weight [", trained.control_weight[0], ", ",
+          trained.control_weight[1], "]; train models for this cost with //tools:train"));
+    }
+    auto car = std::make_unique<KinematicCar>(CarBounds(scenario));
+    absl::StatusOr<std::unique_ptr<LearnedPffSteering>> steering =
+        LearnedPffSteering::Create(*car, cost, std::move(*models));
+    if (!steering.ok()) {
+      return absl::InvalidArgumentError(
+          absl::StrCat(Where(scenario), ": ", steering.status().message()));
+    }
+    // Targets farther than the data set's range are extrapolation.
+    p.max_radius = trained.max_radius();
+    setup->steering = std::move(*steering);
+    setup->system = std::move(car);
   } else {
     return absl::InvalidArgumentError(
         absl::StrCat(Where(scenario), ": system: unknown system \"", scenario.system, "\""));
