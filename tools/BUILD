@@ -241,3 +241,37 @@ sh_test(
         "//planning:testdata/di_enclosed.json",
     ],
 )
+
+# --- random_envs (randenv): one planner on many seeded random environments;
+# envs.csv, summary.json, scenarios/, random_envs.svg, one JSON line.
+cc_binary(
+    name = "random_envs",
+    srcs = ["random_envs.cc"],
+    deps = [
+        ":flag_check",
+        ":plan_lib",
+        ":problem_factory",
+        ":svg",
+        "//base:atomic_file",
+        "//collision:random_scenario",
+        "//collision:scenario",
+        "//planning:solution_check",
+        "//third_party:absl_flags",
+        "//third_party:absl_strings",
+        "//third_party:json",
+    ],
+)
+
+sh_test(
+    name = "random_envs_test",
+    size = "small",
+    srcs = ["random_envs_test.sh"],
+    args = [
+        "$(rootpath :random_envs)",
+        "$(rootpath :plan)",
+    ],
+    data = [
+        ":plan",
+        ":random_envs",
+    ],
+)

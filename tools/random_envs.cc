@@ -1,0 +1,350 @@
+// //tools:random_envs — one planner on many seeded random environments
+// (collision/random_scenario.h), like the FMT*PFF paper's last experiment.
+//
+//   random_envs --system=kinematic_car|double_integrator_2d --count=50 --seed=S
+//               --samples=N --planner=fmt_pff [--time_limit=S] [--model_dir=DIR]
+//               [--min_obstacles=8 --max_obstacles=16 --box_probability=0 ...]
+//               [--grid=3] --out=DIR
+//
+// Environment i is GenerateRandomScenario(options, seed, i) and is planned
+// with the planner seed `seed` (so environment i of a run is the same in a
+// run with any --count). The parts are set up exactly as //tools:plan does
+// (tools/problem_factory.h, tools/plan_lib.h); every solution goes through
+// the independent CheckSolution, and one that fails it counts as a failure,
+// is reported on stderr as a BUG and makes the exit code 1.
+//
+// Writes (atomically) into DIR:
+//   envs.csv          index,name,status,solved,check_ok,cost,time_s,tree_size
+//                     (rewritten after every environment)
+//   summary.json      the run's options, the figures of the last line, the
+//                     failures with their reasons and the command to re-run one
+//   scenarios/env_NNN.json  each environment (re-run with //tools:plan
+//                     --scenario=DIR/scenarios/env_NNN.json --planner=P
+//                     --samples=N --seed=S)
+//   random_envs.svg   the first grid x grid environments with their trees and
+//                     solutions (tools/svg.h's PlanSvg, tiled)
+// One progress line per environment (with ETA) on stderr. The last stdout
+// line is one JSON object: environments, solved, success_rate (solved AND
+// check passed / environments), check_failures, median_cost (over the
+// successes; null if none), median_time_s and p90_time_s (over all
+// environments), median_tree_size, system, planner, samples, seed, out.
+// Exit codes: 0 done, 1 a solution failed the independent check, 2 bad input
+// (unknown flag, bad value, options the generator refuses).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "absl/flags/flag.h"
+#include "absl/flags/parse.h"
+#include "absl/flags/usage.h"
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+#include "base/atomic_file.h"
+#include "collision/random_scenario.h"
+#include "collision/scenario.h"
+#include "planning/solution_check.h"
+#include "tools/flag_check.h"
+#include "tools/plan_lib.h"
+#include "tools/problem_factory.h"
+#include "tools/svg.h"
+
+namespace {
+const kinoplan::RandomScenarioOptions kDefaults;
+}  // namespace
+
+ABSL_FLAG(std::string, system, kDefaults.system, "kinematic_car | double_integrator_2d");
+ABSL_FLAG(int, count, 50, "number of environments (indices 0 .. count-1)");
+ABSL_FLAG(uint64_t, seed, 1, "seed of the environments and of the planner");
+ABSL_FLAG(std::string, planner, "fmt_pff", "fmt_pff | fmt | kino_rrt_star");
+ABSL_FLAG(int, samples, 1000, "FMT*: number of samples; Kino-RRT*: iterations");
+ABSL_FLAG(double, time_limit, std::numeric_limits<double>::infinity(),
+          "wall-clock budget per environment, seconds");
+ABSL_FLAG(std::string, model_dir, "", "learned steering models (\"\": the shipped default)");
+ABSL_FLAG(int, min_obstacles, kDefaults.min_obstacles, "fewest obstacles per environment");
+ABSL_FLAG(int, max_obstacles, kDefaults.max_obstacles, "most obstacles per environment");
+ABSL_FLAG(double, box_probability, kDefaults.box_probability,
+          "probability an obstacle is a box (0: circles only)");
+ABSL_FLAG(double, min_circle_radius, kDefaults.min_circle_radius, "smallest circle radius");
+ABSL_FLAG(double, max_circle_radius, kDefaults.max_circle_radius, "largest circle radius");
+ABSL_FLAG(double, robot_radius, kDefaults.robot_radius, "robot radius");
+ABSL_FLAG(int, grid, 3, "the picture shows the first grid x grid environments");
+ABSL_FLAG(std::string, out, "", "output directory");
+
+namespace kinoplan {
+namespace {
+
+int Bad(const std::string& message) {
+  std::cerr << "error: " << message << "\n";
+  return 2;
+}
+
+// One environment's outcome.
+struct EnvResult {
+  int index = 0;
+  std::string name;
+  std::string status;  // PlannerStatusName
+  bool solved = false;
+  bool check_ok = false;  // meaningful when solved
+  std::string check_message;
+  std::string planner_message;
+  double cost = std::numeric_limits<double>::quiet_NaN();
+  double time_s = 0.0;
+  int tree_size = 0;
+  bool success() const { return solved && check_ok; }
+};
+
+// Quantile q in [0, 1] by linear interpolation; NaN for an empty list.
+double Quantile(std::vector<double> v, double q) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(v.begin(), v.end());
+  const double pos = q * (v.size() - 1);
+  const size_t lo = static_cast<size_t>(std::floor(pos));
+  const size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (pos - lo) * (v[hi] - v[lo]);
+}
+
+nlohmann::json NumberOrNull(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
+std::string Csv(const std::vector<EnvResult>& results) {
+  std::string s = "index,name,status,solved,check_ok,cost,time_s,tree_size\n";
+  for (const EnvResult& r : results) {
+    absl::StrAppendFormat(&s, "%d,%s,%s,%d,%d,%s,%.6f,%d\n", r.index, r.name, r.status, r.solved,
+                          r.solved && r.check_ok,
+                          r.solved ? absl::StrFormat("%.17g", r.cost) : std::string(""),
+                          r.time_s, r.tree_size);
+  }
+  return s;
+}
+
+// Tiles whole PlanSvg documents: each is nested in a <g> that translates and
+// scales it into its cell (an <svg> inside an <svg> is valid SVG).
+std::string GridSvg(const std::vector<std::string>& cells, const std::vector<std::string>& captions,
+                    int columns, const std::string& title) {
+  constexpr double kCell = 300.0, kGap = 8.0, kTop = 34.0, kCaption = 18.0;
+  auto attribute = [](const std::string& svg, const std::string& name) {
+    const size_t at = svg.find(" " + name + "=\"");
+    if (at == std::string::npos) return 0.0;
+    return std::atof(svg.c_str() + at + name.size() + 3);
+  };
+  const int rows = (static_cast<int>(cells.size()) + columns - 1) / std::max(1, columns);
+  double cell_h = kCell;
+  for (const std::string& c : cells) {
+    const double w = attribute(c, "width"), h = attribute(c, "height");
+    if (w > 0 && h > 0) cell_h = std::max(cell_h, kCell * h / w);
+  }
+  const double width = kGap + columns * (kCell + kGap);
+  const double height = kTop + rows * (cell_h + kCaption + kGap);
+  std::string s = absl::StrFormat(
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" "
+      "viewBox=\"0 0 %.0f %.0f\" font-family=\"sans-serif\">\n"
+      "<rect x=\"0\" y=\"0\" width=\"%.0f\" height=\"%.0f\" fill=\"white\"/>\n"
+      "<text x=\"%.0f\" y=\"22\" font-size=\"16\">%s</text>\n",
+      width, height, width, height, width, height, kGap, title);
+  for (size_t k = 0; k < cells.size(); ++k) {
+    const double w = attribute(cells[k], "width");
+    const double scale = w > 0 ? kCell / w : 1.0;
+    const double x = kGap + (k % columns) * (kCell + kGap);
+    const double y = kTop + (k / columns) * (cell_h + kCaption + kGap);
+    absl::StrAppendFormat(&s, "<g transform=\"translate(%.1f %.1f) scale(%.5f)\">\n", x, y, scale);
+    s += cells[k];
+    s += "</g>\n";
+    absl::StrAppendFormat(&s, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"13\">%s</text>\n",
+                          x + 12, y + cell_h + kCaption - 4, captions[k]);
+  }
+  s += "</svg>\n";
+  return s;
+}
+
+int Run(int argc, char** argv) {
+  absl::SetProgramUsageMessage(
+      "random_envs --system=kinematic_car|double_integrator_2d --count=50 --seed=S "
+      "--samples=N --planner=fmt_pff --out=DIR");
+  CheckFlagsOrExit2(argc, argv);
+  const std::vector<char*> positional = absl::ParseCommandLine(argc, argv);
+  if (positional.size() > 1) return Bad(absl::StrCat("unexpected argument ", positional[1]));
+
+  RandomScenarioOptions env;
+  env.system = absl::GetFlag(FLAGS_system);
+  env.min_obstacles = absl::GetFlag(FLAGS_min_obstacles);
+  env.max_obstacles = absl::GetFlag(FLAGS_max_obstacles);
+  env.box_probability = absl::GetFlag(FLAGS_box_probability);
+  env.min_circle_radius = absl::GetFlag(FLAGS_min_circle_radius);
+  env.max_circle_radius = absl::GetFlag(FLAGS_max_circle_radius);
+  env.robot_radius = absl::GetFlag(FLAGS_robot_radius);
+  if (absl::Status s = env.Validate(); !s.ok()) return Bad(std::string(s.message()));
+
+  PlanRequest req;
+  req.planner = absl::GetFlag(FLAGS_planner);
+  req.samples = absl::GetFlag(FLAGS_samples);
+  req.seed = absl::GetFlag(FLAGS_seed);
+  req.time_limit_s = absl::GetFlag(FLAGS_time_limit);
+  if (absl::Status s = req.Validate(); !s.ok()) return Bad(std::string(s.message()));
+  const int count = absl::GetFlag(FLAGS_count);
+  if (count < 1) return Bad(absl::StrCat("--count: must be >= 1, got ", count));
+  const int grid = absl::GetFlag(FLAGS_grid);
+  if (grid < 1 || grid > 10) return Bad(absl::StrCat("--grid: must be in [1, 10], got ", grid));
+  const std::string out = ResolveUserPath(absl::GetFlag(FLAGS_out));
+  if (out.empty()) return Bad("--out is required");
+  ProblemFactoryOptions factory;
+  factory.model_dir = ResolveUserPath(absl::GetFlag(FLAGS_model_dir));
+  if (absl::Status s = factory.Validate(); !s.ok()) return Bad(std::string(s.message()));
+
+  std::error_code ec;
+  std::filesystem::create_directories(out + "/scenarios", ec);
+  if (ec) return Bad(absl::StrCat("--out: cannot create ", out, "/scenarios: ", ec.message()));
+  auto write = [&](const std::string& name, const std::string& text) {
+    absl::Status s = WriteFileAtomically(out + "/" + name, text);
+    if (!s.ok()) std::cerr << "error: " << s.message() << "\n";
+    return s.ok();
+  };
+
+  std::vector<EnvResult> results;
+  std::vector<std::string> cells, captions;  // the picture's first environments
+  const size_t max_cells = static_cast<size_t>(grid) * grid;
+  int check_failures = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < count; ++i) {
+    absl::StatusOr<Scenario> scenario = GenerateRandomScenario(env, req.seed, i);
+    if (!scenario.ok()) return Bad(std::string(scenario.status().message()));
+    const std::string file = absl::StrFormat("scenarios/env_%03d.json", i);
+    if (!write(file, ScenarioToJson(*scenario))) return 2;
+    scenario->path = out + "/" + file;
+    absl::StatusOr<std::unique_ptr<PlanningSetup>> setup = MakePlanningSetup(*scenario, factory);
+    if (!setup.ok()) return Bad(std::string(setup.status().message()));
+    absl::StatusOr<std::unique_ptr<Planner>> planner = MakePlanner(req);
+    if (!planner.ok()) return Bad(std::string(planner.status().message()));
+
+    const PlannerResult result = (*planner)->Solve((*setup)->problem, req.MakeTermination());
+    if (result.status == PlannerStatus::kInvalidInput) {
+      return Bad(absl::StrCat(scenario->path, ": ", result.message));
+    }
+    EnvResult r;
+    r.index = i;
+    r.name = scenario->name;
+    r.status = PlannerStatusName(result.status);
+    r.solved = result.solved();
+    r.planner_message = result.message;
+    r.time_s = result.stats.total_s;
+    r.tree_size = result.tree.size();
+    if (r.solved) {
+      r.cost = result.cost;
+      const absl::Status check =
+          CheckSolution((*setup)->problem, *(*setup)->exact_checker, result.solution, result.cost);
+      r.check_ok = check.ok();
+      if (!check.ok()) {
+        ++check_failures;
+        r.check_message = std::string(check.message());
+        std::cerr << "BUG: environment " << i << " (" << scenario->path
+                  << "): the solution failed the independent check: " << check.message() << "\n";
+      }
+    }
+    results.push_back(r);
+    if (cells.size() < max_cells) {
+      const std::string title =
+          r.solved ? absl::StrFormat("env %d: cost %.2f, %.2f s%s", i, r.cost, r.time_s,
+                                     r.check_ok ? "" : " CHECK FAILED")
+                   : absl::StrFormat("env %d: %s, %.2f s", i, r.status, r.time_s);
+      cells.push_back(PlanSvg(*scenario, *(*setup)->system, result, ""));
+      captions.push_back(title);
+    }
+    if (!write("envs.csv", Csv(results))) return 2;
+
+    int successes = 0;
+    for (const EnvResult& e : results) successes += e.success();
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double eta = elapsed / (i + 1) * (count - i - 1);
+    std::fprintf(stderr, "random_envs: %d/%d env %d %s%s %.2f s | %d/%d ok, elapsed %.0f s, ETA %.0f s\n",
+                 i + 1, count, i, r.status.c_str(),
+                 r.solved ? absl::StrFormat(" cost %.3f", r.cost).c_str() : "", r.time_s,
+                 successes, i + 1, elapsed, eta);
+  }
+
+  std::vector<double> costs, times, trees;
+  nlohmann::json failures = nlohmann::json::array();
+  for (const EnvResult& r : results) {
+    times.push_back(r.time_s);
+    trees.push_back(r.tree_size);
+    if (r.success()) {
+      costs.push_back(r.cost);
+      continue;
+    }
+    failures.push_back({{"index", r.index},
+                        {"scenario", absl::StrFormat("scenarios/env_%03d.json", r.index)},
+                        {"status", r.status},
+                        {"reason", r.solved ? "solution check: " + r.check_message
+                                            : r.planner_message}});
+  }
+  const int successes = static_cast<int>(costs.size());
+  nlohmann::json line;
+  line["environments"] = count;
+  line["solved"] = successes;
+  line["success_rate"] = static_cast<double>(successes) / count;
+  line["check_failures"] = check_failures;
+  line["median_cost"] = NumberOrNull(Quantile(costs, 0.5));
+  line["median_time_s"] = NumberOrNull(Quantile(times, 0.5));
+  line["p90_time_s"] = NumberOrNull(Quantile(times, 0.9));
+  line["median_tree_size"] = NumberOrNull(Quantile(trees, 0.5));
+  line["system"] = env.system;
+  line["planner"] = req.planner;
+  line["samples"] = req.samples;
+  line["seed"] = req.seed;
+  line["out"] = out;
+
+  nlohmann::json summary = line;
+  summary["format"] = "kinoplan.random_envs/1";
+  summary["environment_options"] = {
+      {"system", env.system},
+      {"workspace_size", env.workspace_size},
+      {"obstacles", {env.min_obstacles, env.max_obstacles}},
+      {"box_probability", env.box_probability},
+      {"circle_radius", {env.min_circle_radius, env.max_circle_radius}},
+      {"box_side", {env.min_box_side, env.max_box_side}},
+      {"corner_size", env.corner_size},
+      {"random_diagonal", env.random_diagonal},
+      {"min_start_goal_distance", env.min_start_goal_distance},
+      {"start_clearance", env.start_clearance},
+      {"goal_clearance", env.goal_clearance},
+      {"min_passage_width", env.min_passage_width},
+      {"start_heading_spread", env.start_heading_spread},
+      {"robot_radius", env.robot_radius},
+      {"goal_tolerance", env.goal_tolerance}};
+  summary["time_limit_s"] = NumberOrNull(req.time_limit_s);
+  double cost_sum = 0.0;
+  for (double c : costs) cost_sum += c;
+  summary["mean_cost"] = NumberOrNull(costs.empty() ? NAN : cost_sum / costs.size());
+  summary["failures"] = failures;
+  summary["rerun"] = absl::StrFormat(
+      "bazel run -c opt //tools:plan -- --scenario=%s/scenarios/env_NNN.json --planner=%s "
+      "--samples=%d --seed=%d --out=/tmp/env_NNN",
+      out, req.planner, req.samples, req.seed);
+  if (!write("summary.json", summary.dump(2) + "\n")) return 2;
+  const std::string title = absl::StrFormat(
+      "%s, %s n=%d: %d/%d random environments solved (seed %d)", env.system, req.planner,
+      req.samples, successes, count, req.seed);
+  if (!write("random_envs.svg", GridSvg(cells, captions, grid, title))) return 2;
+
+  std::printf("%s\n", line.dump().c_str());
+  if (check_failures > 0) {
+    std::cerr << "BUG: " << check_failures
+              << " solution(s) failed the independent check (counted as failures)\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+}  // namespace kinoplan
+
+int main(int argc, char** argv) { return kinoplan::Run(argc, argv); }
