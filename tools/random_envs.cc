@@ -21,8 +21,9 @@
 //   scenarios/env_NNN.json  each environment (re-run with //tools:plan
 //                     --scenario=DIR/scenarios/env_NNN.json --planner=P
 //                     --samples=N --seed=S)
-//   random_envs.svg   the first grid x grid environments with their trees and
-//                     solutions (tools/svg.h's PlanSvg, tiled)
+//   random_envs.svg   the first grid x grid environments with their trees
+//                     (edges drawn through points 2% of the workspace apart)
+//                     and solutions (tools/svg.h's PlanSvg, tiled)
 // One progress line per environment (with ETA) on stderr. The last stdout
 // line is one JSON object: environments, solved, success_rate (solved AND
 // check passed / environments), check_failures, median_cost (over the
@@ -125,6 +126,47 @@ std::string Csv(const std::vector<EnvResult>& results) {
                           r.time_s, r.tree_size);
   }
   return s;
+}
+
+// Keeps the first and last sample and those at least `spacing` (metres)
+// from the previously kept one: a drawing of a smooth curve, not a
+// trajectory to integrate.
+Trajectory Thin(const System& system, const Trajectory& in, double spacing) {
+  Trajectory out;
+  if (in.empty()) return out;
+  out.Append(in.t[0], in.x[0], in.u[0]);
+  Eigen::Vector2d last = system.Position(in.x[0]);
+  for (int k = 1; k + 1 < in.size(); ++k) {
+    const Eigen::Vector2d p = system.Position(in.x[k]);
+    if ((p - last).norm() < spacing) continue;
+    out.Append(in.t[k], in.x[k], in.u[k]);
+    last = p;
+  }
+  if (in.size() > 1) out.Append(in.t.back(), in.x.back(), in.u.back());
+  return out;
+}
+
+// What the tiled picture draws of a result: the tree with thinned edges
+// (a 300-pixel cell cannot show 0.05 s samples; the files stay small), the
+// solution as it is, no sample dots (the tree's nodes are the samples).
+PlannerResult ForPicture(const System& system, const PlannerResult& r, double spacing) {
+  PlannerResult p;
+  p.status = r.status;
+  p.solution = r.solution;
+  p.cost = r.cost;
+  if (r.tree.empty()) return p;
+  p.tree.AddRoot(system, r.tree.node(0).state);
+  std::vector<std::pair<int, int>> stack = {{0, 0}};  // (node in r.tree, node in p.tree)
+  while (!stack.empty()) {
+    const auto [from, to] = stack.back();
+    stack.pop_back();
+    for (int child : r.tree.node(from).children) {
+      Edge e = r.tree.node(child).edge;
+      e.trajectory = Thin(system, e.trajectory, spacing);
+      stack.push_back({child, p.tree.AddChild(system, to, std::move(e))});
+    }
+  }
+  return p;
 }
 
 // Tiles whole PlanSvg documents: each is nested in a <g> that translates and
@@ -255,7 +297,9 @@ int Run(int argc, char** argv) {
           r.solved ? absl::StrFormat("env %d: cost %.2f, %.2f s%s", i, r.cost, r.time_s,
                                      r.check_ok ? "" : " CHECK FAILED")
                    : absl::StrFormat("env %d: %s, %.2f s", i, r.status, r.time_s);
-      cells.push_back(PlanSvg(*scenario, *(*setup)->system, result, ""));
+      const double spacing = 0.02 * (scenario->workspace_max - scenario->workspace_min).maxCoeff();
+      cells.push_back(PlanSvg(*scenario, *(*setup)->system,
+                              ForPicture(*(*setup)->system, result, spacing), ""));
       captions.push_back(title);
     }
     if (!write("envs.csv", Csv(results))) return 2;
