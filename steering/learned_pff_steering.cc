@@ -93,7 +93,13 @@ StateVector LearnedPffSteering::Propagate(const StateVector& x, const ControlVec
                                           double h) const {
   // The step count of Resimulate(system, traj, max_substep_).
   const int steps = std::max(1, static_cast<int>(std::ceil(h / max_substep_ - 1e-9)));
-  return Rk4Integrate(car_, x, u, u, h, steps);
+  // Rk4Integrate(car_, x, u, u, h, steps) on fixed-size types: the same
+  // arithmetic for a held control (u + a (u - u) == u, (u + u) / 2 == u).
+  const double dt = h / steps;
+  KinematicCar::State y = x;
+  const KinematicCar::Control uc = u;
+  for (int k = 0; k < steps; ++k) y = Rk4StepFixed<KinematicCar>(y, uc, uc, dt);
+  return y;
 }
 
 double LearnedPffSteering::DoSegCostPartial(const StateVector& from, const Eigen::Vector2d& to,
@@ -127,9 +133,12 @@ bool LearnedPffSteering::DoSteerPartial(const StateVector& from, const Eigen::Ve
   const auto error = [&](const StateVector& x) { return (car_.Position(x) - to).norm(); };
 
   // Knots of the rollout: time, state, and the control held from there.
-  std::vector<double> t{0.0};
-  std::vector<StateVector> xs{from};
-  std::vector<ControlVector> us;
+  std::vector<double>& t = knot_t_;
+  std::vector<StateVector>& xs = knot_x_;
+  std::vector<ControlVector>& us = knot_u_;
+  t.assign(1, 0.0);
+  xs.assign(1, from);
+  us.clear();
   double best = error(from);
   int best_k = 0;
   for (int k = 0;; ++k) {
@@ -166,7 +175,7 @@ bool LearnedPffSteering::DoSteerPartial(const StateVector& from, const Eigen::Ve
       };
       double a = hi - g * (hi - lo), b = lo + g * (hi - lo);
       double fa = f(a), fb = f(b);
-      for (int it = 0; it < 40 && hi - lo > 1e-7; ++it) {
+      for (int it = 0; it < 40 && hi - lo > 1e-6; ++it) {
         if (fa < fb) {
           hi = b;
           b = a;

@@ -43,6 +43,7 @@
 #define KINOPLAN_STEERING_LEARNED_PFF_STEERING_H_
 
 #include <memory>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -114,6 +115,9 @@ class LearnedPffSteering final : public Steering {
   MlpBatchWorkspace batch_ws_;
   Eigen::VectorXd features_, out_;
   Eigen::MatrixXd batch_features_, batch_out_;
+  std::vector<double> knot_t_;          // rollout knots: times,
+  std::vector<StateVector> knot_x_;     // states,
+  std::vector<ControlVector> knot_u_;   // and the controls held from them
 };
 
 }  // namespace kinoplan
