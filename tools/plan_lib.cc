@@ -33,6 +33,10 @@ absl::Status PlanRequest::Validate() const {
     return absl::InvalidArgumentError(
         absl::StrCat("--max_radius: must be > 0, got ", max_radius));
   }
+  if (!(collision_resolution_s >= 0) || !std::isfinite(collision_resolution_s)) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "--collision_resolution: must be finite and >= 0, got ", collision_resolution_s));
+  }
   return absl::OkStatus();
 }
 
@@ -51,6 +55,7 @@ absl::StatusOr<std::unique_ptr<Planner>> MakePlanner(const PlanRequest& r) {
     o.radius = r.radius;
     o.steer_tolerance = r.steer_tolerance;
     o.max_radius = r.max_radius;
+    o.collision_resolution_s = r.collision_resolution_s;
     if (absl::Status s = o.Validate(); !s.ok()) return s;
     return std::unique_ptr<Planner>(new KinoRrtStar(o));
   }
@@ -60,6 +65,7 @@ absl::StatusOr<std::unique_ptr<Planner>> MakePlanner(const PlanRequest& r) {
   o.radius = r.radius;
   o.steer_tolerance = r.steer_tolerance;
   o.max_radius = r.max_radius;
+  o.collision_resolution_s = r.collision_resolution_s;
   if (absl::Status s = o.Validate(); !s.ok()) return s;
   return std::unique_ptr<Planner>(new FmtStar(o));
 }

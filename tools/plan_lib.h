@@ -38,6 +38,9 @@ struct PlanRequest {
   double time_limit_s = std::numeric_limits<double>::infinity();
   double steer_tolerance = 0.3;
   double max_radius = std::numeric_limits<double>::infinity();
+  // Time step of the planners' densified collision polyline (0 = the edges'
+  // own samples only; for measuring what densification buys).
+  double collision_resolution_s = 0.01;
 
   absl::Status Validate() const;
   Termination MakeTermination() const;

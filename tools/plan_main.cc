@@ -30,6 +30,9 @@ ABSL_FLAG(double, max_radius, std::numeric_limits<double>::infinity(), "cap on t
 ABSL_FLAG(double, time_limit, std::numeric_limits<double>::infinity(),
           "wall-clock budget in seconds");
 ABSL_FLAG(double, steer_tolerance, 0.3, "inexact PFF edges must end this close to their sample");
+ABSL_FLAG(double, collision_resolution, 0.01,
+          "time step [s] of the planners' densified collision polyline; 0 = edge samples only "
+          "(for measurements)");
 ABSL_FLAG(std::string, model_dir, "", "learned steering models (systems that need them)");
 ABSL_FLAG(std::string, out, "", "output directory for result.json and plan.svg");
 
@@ -67,6 +70,7 @@ int PlanMain(int argc, char** argv, const std::string& fixed_planner) {
   req.max_radius = absl::GetFlag(FLAGS_max_radius);
   req.time_limit_s = absl::GetFlag(FLAGS_time_limit);
   req.steer_tolerance = absl::GetFlag(FLAGS_steer_tolerance);
+  req.collision_resolution_s = absl::GetFlag(FLAGS_collision_resolution);
   if (absl::Status s = req.Validate(); !s.ok()) return Bad(std::string(s.message()));
   const std::string scenario_path = ResolveUserPath(absl::GetFlag(FLAGS_scenario));
   const std::string out = ResolveUserPath(absl::GetFlag(FLAGS_out));

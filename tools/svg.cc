@@ -19,9 +19,16 @@ struct View {
   double Y(double y) const { return margin + (max.y() - y) * scale; }
 };
 
-std::string Polyline(const View& v, const std::vector<Eigen::Vector2d>& pts, const char* style) {
+// `stride` > 1 keeps every stride-th point (and the last): tree edges are
+// drawn from their 0.05 s samples, and a 1000-node tree at full density
+// makes a 0.5 MB picture.
+std::string Polyline(const View& v, const std::vector<Eigen::Vector2d>& pts, const char* style,
+                     int stride = 1) {
   std::string s = "<polyline points=\"";
-  for (const auto& p : pts) absl::StrAppendFormat(&s, "%.2f,%.2f ", v.X(p.x()), v.Y(p.y()));
+  for (size_t i = 0; i < pts.size(); ++i) {
+    if (i % stride != 0 && i + 1 != pts.size()) continue;
+    absl::StrAppendFormat(&s, "%.1f,%.1f ", v.X(pts[i].x()), v.Y(pts[i].y()));
+  }
   absl::StrAppend(&s, "\" style=\"fill:none;", style, "\"/>\n");
   return s;
 }
@@ -83,7 +90,7 @@ std::string PlanSvg(const Scenario& scenario, const System& system, const Planne
   }
   for (int i = 1; i < result.tree.size(); ++i) {
     s += Polyline(v, Positions(system, result.tree.node(i).edge.trajectory),
-                  "stroke:#6a8fbf;stroke-width:0.7;stroke-opacity:0.75");
+                  "stroke:#6a8fbf;stroke-width:0.7;stroke-opacity:0.75", /*stride=*/2);
   }
   if (result.solved()) {
     s += Polyline(v, Positions(system, result.solution), "stroke:#e0201b;stroke-width:3");
