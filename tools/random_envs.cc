@@ -7,20 +7,21 @@
 //               [--grid=3] --out=DIR
 //
 // Environment i is GenerateRandomScenario(options, seed, i) and is planned
-// with the planner seed `seed` (so environment i of a run is the same in a
-// run with any --count). The parts are set up exactly as //tools:plan does
+// with its own planner seed PlannerSeed(seed, i) = seed * 100000 + i (mod
+// 2^64; written to envs.csv), so the environments do not share one sample
+// set and environment i of a run is the same in a run with any --count. The parts are set up exactly as //tools:plan does
 // (tools/problem_factory.h, tools/plan_lib.h); every solution goes through
 // the independent CheckSolution, and one that fails it counts as a failure,
 // is reported on stderr as a BUG and makes the exit code 1.
 //
 // Writes (atomically) into DIR:
-//   envs.csv          index,name,status,solved,check_ok,cost,time_s,tree_size
-//                     (rewritten after every environment)
+//   envs.csv          index,name,status,solved,check_ok,cost,time_s,tree_size,
+//                     planner_seed (rewritten after every environment)
 //   summary.json      the run's options, the figures of the last line, the
 //                     failures with their reasons and the command to re-run one
 //   scenarios/env_NNN.json  each environment (re-run with //tools:plan
 //                     --scenario=DIR/scenarios/env_NNN.json --planner=P
-//                     --samples=N --seed=S)
+//                     --samples=N --seed=<its planner_seed>)
 //   random_envs.svg   the first grid x grid environments with their trees
 //                     (edges drawn through points 2% of the workspace apart)
 //                     and solutions (tools/svg.h's PlanSvg, tiled)
@@ -100,6 +101,7 @@ struct EnvResult {
   double cost = std::numeric_limits<double>::quiet_NaN();
   double time_s = 0.0;
   int tree_size = 0;
+  uint64_t planner_seed = 0;
   bool success() const { return solved && check_ok; }
 };
 
@@ -118,12 +120,12 @@ nlohmann::json NumberOrNull(double v) {
 }
 
 std::string Csv(const std::vector<EnvResult>& results) {
-  std::string s = "index,name,status,solved,check_ok,cost,time_s,tree_size\n";
+  std::string s = "index,name,status,solved,check_ok,cost,time_s,tree_size,planner_seed\n";
   for (const EnvResult& r : results) {
-    absl::StrAppendFormat(&s, "%d,%s,%s,%d,%d,%s,%.6f,%d\n", r.index, r.name, r.status, r.solved,
-                          r.solved && r.check_ok,
+    absl::StrAppendFormat(&s, "%d,%s,%s,%d,%d,%s,%.6f,%d,%d\n", r.index, r.name, r.status,
+                          r.solved, r.solved && r.check_ok,
                           r.solved ? absl::StrFormat("%.17g", r.cost) : std::string(""),
-                          r.time_s, r.tree_size);
+                          r.time_s, r.tree_size, r.planner_seed);
   }
   return s;
 }
@@ -208,6 +210,11 @@ std::string GridSvg(const std::vector<std::string>& cells, const std::vector<std
   return s;
 }
 
+// The planner seed of environment `index` (documented at the top).
+uint64_t PlannerSeed(uint64_t seed, int index) {
+  return seed * 100000u + static_cast<uint64_t>(index);
+}
+
 int Run(int argc, char** argv) {
   absl::SetProgramUsageMessage(
       "random_envs --system=kinematic_car|double_integrator_2d --count=50 --seed=S "
@@ -232,8 +239,11 @@ int Run(int argc, char** argv) {
   req.seed = absl::GetFlag(FLAGS_seed);
   req.time_limit_s = absl::GetFlag(FLAGS_time_limit);
   if (absl::Status s = req.Validate(); !s.ok()) return Bad(std::string(s.message()));
+  const uint64_t seed = req.seed;
   const int count = absl::GetFlag(FLAGS_count);
-  if (count < 1) return Bad(absl::StrCat("--count: must be >= 1, got ", count));
+  if (count < 1 || count > 100000) {
+    return Bad(absl::StrCat("--count: must be in [1, 100000], got ", count));
+  }
   const int grid = absl::GetFlag(FLAGS_grid);
   if (grid < 1 || grid > 10) return Bad(absl::StrCat("--grid: must be in [1, 10], got ", grid));
   const std::string out = ResolveUserPath(absl::GetFlag(FLAGS_out));
@@ -257,13 +267,14 @@ int Run(int argc, char** argv) {
   int check_failures = 0;
   const auto t0 = std::chrono::steady_clock::now();
   for (int i = 0; i < count; ++i) {
-    absl::StatusOr<Scenario> scenario = GenerateRandomScenario(env, req.seed, i);
+    absl::StatusOr<Scenario> scenario = GenerateRandomScenario(env, seed, i);
     if (!scenario.ok()) return Bad(std::string(scenario.status().message()));
     const std::string file = absl::StrFormat("scenarios/env_%03d.json", i);
     if (!write(file, ScenarioToJson(*scenario))) return 2;
     scenario->path = out + "/" + file;
     absl::StatusOr<std::unique_ptr<PlanningSetup>> setup = MakePlanningSetup(*scenario, factory);
     if (!setup.ok()) return Bad(std::string(setup.status().message()));
+    req.seed = PlannerSeed(seed, i);
     absl::StatusOr<std::unique_ptr<Planner>> planner = MakePlanner(req);
     if (!planner.ok()) return Bad(std::string(planner.status().message()));
 
@@ -279,6 +290,7 @@ int Run(int argc, char** argv) {
     r.planner_message = result.message;
     r.time_s = result.stats.total_s;
     r.tree_size = result.tree.size();
+    r.planner_seed = req.seed;
     if (r.solved) {
       r.cost = result.cost;
       const absl::Status check =
@@ -327,6 +339,13 @@ int Run(int argc, char** argv) {
     failures.push_back({{"index", r.index},
                         {"scenario", absl::StrFormat("scenarios/env_%03d.json", r.index)},
                         {"status", r.status},
+                        {"planner_seed", r.planner_seed},
+                        {"rerun", absl::StrFormat("bazel run -c opt //tools:plan -- "
+                                                  "--scenario=%s/scenarios/env_%03d.json "
+                                                  "--planner=%s --samples=%d --seed=%d "
+                                                  "--out=/tmp/env_%03d",
+                                                  out, r.index, req.planner, req.samples,
+                                                  r.planner_seed, r.index)},
                         {"reason", r.solved ? "solution check: " + r.check_message
                                             : r.planner_message}});
   }
@@ -343,7 +362,7 @@ int Run(int argc, char** argv) {
   line["system"] = env.system;
   line["planner"] = req.planner;
   line["samples"] = req.samples;
-  line["seed"] = req.seed;
+  line["seed"] = seed;
   line["out"] = out;
 
   nlohmann::json summary = line;
@@ -371,12 +390,12 @@ int Run(int argc, char** argv) {
   summary["failures"] = failures;
   summary["rerun"] = absl::StrFormat(
       "bazel run -c opt //tools:plan -- --scenario=%s/scenarios/env_NNN.json --planner=%s "
-      "--samples=%d --seed=%d --out=/tmp/env_NNN",
-      out, req.planner, req.samples, req.seed);
+      "--samples=%d --seed=<planner_seed of envs.csv> --out=/tmp/env_NNN",
+      out, req.planner, req.samples);
   if (!write("summary.json", summary.dump(2) + "\n")) return 2;
   const std::string title = absl::StrFormat(
       "%s, %s n=%d: %d/%d random environments solved (seed %d)", env.system, req.planner,
-      req.samples, successes, count, req.seed);
+      req.samples, successes, count, seed);
   if (!write("random_envs.svg", GridSvg(cells, captions, grid, title))) return 2;
 
   std::printf("%s\n", line.dump().c_str());

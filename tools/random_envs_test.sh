@@ -31,7 +31,8 @@ for f in envs.csv summary.json random_envs.svg scenarios/env_000.json scenarios/
   [ -s "$TMP/a/$f" ] || fail "missing or empty $f"
 done
 [ ! -e "$TMP/a/scenarios/env_003.json" ] || fail "more scenarios than --count"
-[ "$(head -n 1 "$TMP/a/envs.csv")" = "index,name,status,solved,check_ok,cost,time_s,tree_size" ] ||
+[ "$(head -n 1 "$TMP/a/envs.csv")" = \
+  "index,name,status,solved,check_ok,cost,time_s,tree_size,planner_seed" ] ||
   fail "envs.csv header: $(head -n 1 "$TMP/a/envs.csv")"
 [ "$(wc -l <"$TMP/a/envs.csv")" -eq 4 ] || fail "envs.csv should have 3 rows"
 # success_rate = rows with solved and check_ok / 3.
@@ -49,15 +50,19 @@ for i in 000 001; do
   cmp -s "$TMP/a/scenarios/env_$i.json" "$TMP/b/scenarios/env_$i.json" ||
     fail "env_$i differs between --count=3 and --count=2"
 done
-cut -d, -f1-6,8 "$TMP/a/envs.csv" | head -n 3 >"$TMP/a.rows"
-cut -d, -f1-6,8 "$TMP/b/envs.csv" >"$TMP/b.rows"
+cut -d, -f1-6,8,9 "$TMP/a/envs.csv" | head -n 3 >"$TMP/a.rows"
+cut -d, -f1-6,8,9 "$TMP/b/envs.csv" >"$TMP/b.rows"
 cmp -s "$TMP/a.rows" "$TMP/b.rows" || fail "envs.csv rows differ: $(diff "$TMP/a.rows" "$TMP/b.rows")"
 
-# --- re-running environment 1 with //tools:plan gives the same cost
-"$PLAN" --scenario="$TMP/a/scenarios/env_001.json" --planner=fmt_pff --samples=200 --seed=4 \
-  --out="$TMP/plan1" >/dev/null 2>&1
-plan_code=$?
+# --- each environment has its own planner seed
+[ "$(cut -d, -f9 "$TMP/a/envs.csv" | tail -n +2 | tr '\n' ' ')" = "400000 400001 400002 " ] ||
+  fail "planner seeds: $(cut -d, -f9 "$TMP/a/envs.csv" | tr '\n' ' ')"
+
+# --- re-running environment 1 with //tools:plan and its seed gives the same cost
 row="$(awk -F, 'NR == 3' "$TMP/a/envs.csv")"
+"$PLAN" --scenario="$TMP/a/scenarios/env_001.json" --planner=fmt_pff --samples=200 \
+  --seed="$(echo "$row" | cut -d, -f9)" --out="$TMP/plan1" >/dev/null 2>&1
+plan_code=$?
 if [ "$(echo "$row" | cut -d, -f4)" = "1" ]; then
   [ "$plan_code" -eq 0 ] || fail "plan on env_001.json: exit $plan_code"
   want="$(echo "$row" | cut -d, -f6)"
@@ -82,6 +87,7 @@ expect_bad() {  # DESCRIPTION ARGS...
 expect_bad "unknown flag" "${COMMON[@]}" --count=1 --out="$TMP/c" --bogus=1
 expect_bad "bad number" "${COMMON[@]}" --count=x --out="$TMP/c"
 expect_bad "count 0" "${COMMON[@]}" --count=0 --out="$TMP/c"
+expect_bad "count too large" "${COMMON[@]}" --count=100001 --out="$TMP/c"
 expect_bad "unknown system" --system=boat --count=1 --out="$TMP/c"
 expect_bad "unknown planner" "${COMMON[@]}" --planner=astar --count=1 --out="$TMP/c"
 expect_bad "no --out" "${COMMON[@]}" --count=1
