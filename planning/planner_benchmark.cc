@@ -19,6 +19,8 @@ TestProblem& Forest() {
   return *p;
 }
 
+// Shares of the wall time summed over all iterations (one run alone is at
+// the mercy of preemption on a loaded machine).
 void Report(benchmark::State& state, const PlannerStats& s, double cost, double solved) {
   const double total = s.total_s > 0 ? s.total_s : 1;
   state.counters["segcost_%"] = 100 * s.segcost_s / total;
@@ -32,15 +34,25 @@ void Report(benchmark::State& state, const PlannerStats& s, double cost, double 
 }
 
 void Run(benchmark::State& state, Planner& planner) {
-  PlannerStats last;
+  PlannerStats sum, last;
   double cost = 0, solved = 0;
   for (auto _ : state) {
     PlannerResult r = planner.Solve(Forest().problem, Termination{});
     last = r.stats;
+    sum.total_s += r.stats.total_s;
+    sum.segcost_s += r.stats.segcost_s;
+    sum.steer_s += r.stats.steer_s;
+    sum.neighbor_s += r.stats.neighbor_s;
+    sum.collision_s += r.stats.collision_s;
     cost = r.cost;
     solved = r.solved();
     benchmark::DoNotOptimize(r.cost);
   }
+  last.total_s = sum.total_s;
+  last.segcost_s = sum.segcost_s;
+  last.steer_s = sum.steer_s;
+  last.neighbor_s = sum.neighbor_s;
+  last.collision_s = sum.collision_s;
   Report(state, last, cost, solved);
 }
 
