@@ -1,6 +1,8 @@
 // Seeded random scenarios (`kinoplan.scenario/1`): random obstacles in a
-// square workspace with start and goal in opposite corners, as in the random
-// environments of the FMT*PFF paper's last experiment.
+// square workspace with start and goal in opposite corners — by default
+// random circles, like the random environments of the FMT*PFF paper's last
+// figure (the paper does not pin down its generator; these ranges are ours,
+// chosen to match the shipped 20 x 20 scenarios).
 //
 //   RandomScenarioOptions o;                 // car, 20 x 20, 8..16 circles
 //   o.system = "double_integrator_2d";

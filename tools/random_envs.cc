@@ -65,7 +65,8 @@ const kinoplan::RandomScenarioOptions kDefaults;
 
 ABSL_FLAG(std::string, system, kDefaults.system, "kinematic_car | double_integrator_2d");
 ABSL_FLAG(int, count, 50, "number of environments (indices 0 .. count-1)");
-ABSL_FLAG(uint64_t, seed, 1, "seed of the environments and of the planner");
+ABSL_FLAG(uint64_t, seed, 1,
+          "seed of the environments; environment i is planned with seed * 100000 + i");
 ABSL_FLAG(std::string, planner, "fmt_pff", "fmt_pff | fmt | kino_rrt_star");
 ABSL_FLAG(int, samples, 1000, "FMT*: number of samples; Kino-RRT*: iterations");
 ABSL_FLAG(double, time_limit, std::numeric_limits<double>::infinity(),
