@@ -23,7 +23,8 @@
 //                     --scenario=DIR/scenarios/env_NNN.json --planner=P
 //                     --samples=N --seed=<its planner_seed>)
 //   random_envs.svg   the first grid x grid environments with their trees
-//                     (edges drawn through points 2% of the workspace apart)
+//                     (edges thinned to points 1% of the workspace apart, of
+//                     which PlanSvg draws every second)
 //                     and solutions (tools/svg.h's PlanSvg, tiled)
 // One progress line per environment (with ETA) on stderr. The last stdout
 // line is one JSON object: environments, solved, success_rate (solved AND
@@ -310,7 +311,7 @@ int Run(int argc, char** argv) {
           r.solved ? absl::StrFormat("env %d: cost %.2f, %.2f s%s", i, r.cost, r.time_s,
                                      r.check_ok ? "" : " CHECK FAILED")
                    : absl::StrFormat("env %d: %s, %.2f s", i, r.status, r.time_s);
-      const double spacing = 0.02 * (scenario->workspace_max - scenario->workspace_min).maxCoeff();
+      const double spacing = 0.01 * (scenario->workspace_max - scenario->workspace_min).maxCoeff();
       cells.push_back(PlanSvg(*scenario, *(*setup)->system,
                               ForPicture(*(*setup)->system, result, spacing), ""));
       captions.push_back(title);
