@@ -230,8 +230,14 @@ class IpoptCollocationImpl {
     };
     for (const CollocationGuess& g : guesses) attempt(g, 0.0);
     backoff();
-    if (user_guesses == nullptr && !accepted() && IsCarPositionProblem(p)) {
-      // Fast starts near the goal: brake to a stop first, then drive.
+    const bool all_converged =
+        std::all_of(result.attempts.begin(), result.attempts.end(),
+                    [](const CollocationAttempt& a) { return a.converged; });
+    if (user_guesses == nullptr && (!accepted() || !all_converged) && IsCarPositionProblem(p)) {
+      // A line guess that is "locally infeasible" is one against a strong
+      // initial velocity (or a fast start near the goal): brake to a stop
+      // first, then drive. Also when the other line guess succeeded: its
+      // local minimum is often not the best.
       attempt(CarBrakeGuess(p, /*reverse=*/false), 0.0);
       attempt(CarBrakeGuess(p, /*reverse=*/true), 0.0);
       backoff();

@@ -53,11 +53,13 @@
 // speed) and a reversing one (heading + pi, negative speed); tf guess =
 // distance / guess_speed + 2 |v0| / a_max. Other systems: the straight line
 // in the state between x0 and the target. All default guesses are solved
-// and the cheapest accepted solution is kept. If none is accepted: for the
-// car, two "brake" guesses (brake at a_max to a stop along the initial
-// heading, then forward / reversing line to the target: fast starts near the
-// goal, where the line guesses are locally infeasible); then up to
-// `random_guesses` random guesses (seeded from `seed`) in turn.
+// and the cheapest accepted solution is kept. For the car, when a default
+// guess did not converge or none was accepted, two "brake" guesses follow
+// (brake at a_max to a stop along the initial heading, then the forward /
+// reversing line to the target: a line guess against a strong initial
+// velocity, or a fast start near the goal, is often "locally infeasible").
+// If still none is accepted, up to `random_guesses` random guesses (seeded
+// from `seed`) are tried in turn.
 //
 // ## Bound back-off
 // The bounds hold at knots and midpoints; between them the re-integrated

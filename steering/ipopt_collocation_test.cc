@@ -267,6 +267,26 @@ TEST(IpoptCollocationTest, FastStartNearTheGoalIsSolvedByTheBrakeGuesses) {
   EXPECT_EQ(r->guess.rfind("brake", 0), 0u) << r->guess;
 }
 
+// Start 6518 of the seed-1 data set: the reversing line guess is "locally
+// infeasible" and the forward one converges to a poor local minimum (9.10);
+// the brake guesses, tried because a default guess failed, find 7.89.
+TEST(IpoptCollocationTest, FailedDefaultGuessTriggersTheBrakeGuesses) {
+  KinematicCar car;
+  const RunningCost cost = UnitCost(2);
+  auto solver = MakeSolver(car, cost);
+  const CollocationProblem p = CollocationProblem::Partial(
+      car, CarState(-1.3783382416785663, -2.4811142626096085, -2.171908491642222,
+                    1.6307483658259514),
+      Eigen::Vector2d(0, 0));
+  absl::StatusOr<CollocationResult> all = solver->Solve(p);
+  absl::StatusOr<CollocationResult> defaults = solver->SolveFrom(p, solver->DefaultGuesses(p));
+  ASSERT_TRUE(all.ok() && defaults.ok());
+  ExpectValidSolution(car, cost, p, *all, 1e-4);
+  ASSERT_TRUE(defaults->ok()) << defaults->message;
+  EXPECT_LT(all->cost, defaults->cost - 1.0);
+  EXPECT_EQ(all->guess.rfind("brake", 0), 0u) << all->guess;
+}
+
 // --- Hand-solvable double-integrator cases ----------------------------------------
 
 // Rest to rest over a distance d, J = integral (1 + |u|^2): for fixed T the
