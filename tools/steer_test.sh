@@ -3,14 +3,16 @@
 set -u
 STEER="$1"
 fails=0
+# Per-test scratch (Bazel's TEST_TMPDIR; /tmp is shared with other tests).
+TMP="${TEST_TMPDIR:-$(mktemp -d)}"
+ERR="$TMP/steer_stderr"
 fail() { echo "FAIL: $*" >&2; fails=$((fails + 1)); }
 
 # run ARGS...: sets $out, $err, $code.
 run() {
-  out="$("$STEER" "$@" 2>/tmp/steer_test_err.$$)"
+  out="$("$STEER" "$@" 2>"$ERR")"
   code=$?
-  err="$(cat /tmp/steer_test_err.$$)"
-  rm -f /tmp/steer_test_err.$$
+  err="$(cat "$ERR")"
 }
 
 # field NAME: the number after "NAME": in $out.
