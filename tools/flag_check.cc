@@ -22,6 +22,12 @@ void CheckFlagsOrExit2(int argc, char** argv) {
       name = body.substr(0, eq);
       value = body.substr(eq + 1);
     }
+    // absl's built-in usage flags, handled by ParseCommandLine itself.
+    if (name == "help" || name == "helpfull" || name == "helpshort" || name == "helppackage" ||
+        name == "version" || name == "only_check_args" || name == "helpon" ||
+        name == "helpmatch") {
+      continue;
+    }
     absl::CommandLineFlag* flag = absl::FindCommandLineFlag(name);
     if (flag == nullptr && !has_value && name.rfind("no", 0) == 0) {
       absl::CommandLineFlag* negated = absl::FindCommandLineFlag(name.substr(2));
