@@ -275,3 +275,20 @@ sh_test(
         ":random_envs",
     ],
 )
+
+# --- plan_car_test (learning): the car through //tools:plan with the shipped models.
+sh_test(
+    name = "plan_car_test",
+    size = "medium",
+    srcs = ["plan_car_test.sh"],
+    args = [
+        "$(rootpath :plan)",
+        "$(rootpath //data:scenarios/car_forest.json)",
+        "$(rootpath //data:scenarios/car_walls.json)",
+    ],
+    data = [
+        ":plan",
+        "//data:scenarios/car_forest.json",
+        "//data:scenarios/car_walls.json",
+    ],
+)

@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# FMT*PFF plans the car with the shipped learned steering (//models:car, the
+# default of tools/problem_factory): on car_forest and car_walls the plan is
+# solved and passes the independent solution check (re-simulation, collisions
+# at 0.01 s, goal tolerance, no gaps, cost = integral); the same seed gives
+# the same result.json (timings aside); a missing model directory and a cost
+# the models were not trained for exit 2 with a message.
+#   plan_car_test.sh PLAN CAR_FOREST CAR_WALLS
+set -euo pipefail
+PLAN=$1 FOREST=$2 WALLS=$3
+T="${TEST_TMPDIR:-$(mktemp -d)}"
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+for sc in "$FOREST" "$WALLS"; do
+  name=$(basename "$sc" .json)
+  "$PLAN" --scenario="$sc" --planner=fmt_pff --samples=600 --seed=2 --out="$T/$name" >/dev/null
+  "$PLAN" --scenario="$sc" --planner=fmt_pff --samples=600 --seed=2 --out="$T/${name}_again" >/dev/null
+  python3 - "$T/$name/result.json" "$T/${name}_again/result.json" "$name" <<'PY'
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+assert a["solved"] is True, a["message"]
+assert a["solution_check"] == "ok", a["solution_check"]
+assert a["scenario"] == sys.argv[3]
+x = a["solution"]["x"]
+gx, gy = (19, 19) if sys.argv[3] == "car_forest" else (3, 18)
+assert ((x[-1][0] - gx) ** 2 + (x[-1][1] - gy) ** 2) ** 0.5 <= 0.3
+assert all(abs(s[3]) <= 2 + 1e-9 for s in x), "speed limit"
+assert all(abs(c) <= 2 + 1e-12 for u in a["solution"]["u"] for c in u), "control limits"
+for r in (a, b):
+    r.pop("timing", None); r.pop("planning_time_s", None); r.pop("anytime", None)
+    r.pop("out", None)
+assert a == b, "same seed, different result"
+print(sys.argv[3], "cost", a["cost"], "tree", a["tree_size"])
+PY
+done
+
+set +e
+"$PLAN" --scenario="$FOREST" --planner=fmt_pff --samples=100 --model_dir="$T/none" --out="$T/x" \
+  >/dev/null 2>"$T/err1"
+rc1=$?
+python3 -c "
+import json, sys
+d = json.load(open('$FOREST')); d['cost']['time_weight'] = 2.0
+json.dump(d, open('$T/cost2.json', 'w'))"
+"$PLAN" --scenario="$T/cost2.json" --planner=fmt_pff --samples=100 --out="$T/y" >/dev/null 2>"$T/err2"
+rc2=$?
+set -e
+[[ $rc1 == 2 ]] || fail "missing models: rc $rc1"
+grep -q "none/controller.kpnn" "$T/err1" || { cat "$T/err1"; fail "message does not name the file"; }
+[[ $rc2 == 2 ]] || fail "untrained cost: rc $rc2"
+grep -q "trained for time_weight 1" "$T/err2" || { cat "$T/err2"; fail "message does not say why"; }
+echo PASS
