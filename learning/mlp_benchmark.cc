@@ -153,7 +153,7 @@ void BM_TrainEpoch(benchmark::State& state) {
   // Forward + two backward products per sample per layer.
   ReportFlops(state, 6.0 * Net(CarControllerSizes()).multiply_adds() * n * 0.9);
 }
-BENCHMARK(BM_TrainEpoch)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TrainEpoch)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 // One full rollout of the learned SteerPartial (controller every 0.05 s, 5
 // RK4 steps per hold) from a fixed state to a target 3 m away, with the
