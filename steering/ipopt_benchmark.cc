@@ -3,10 +3,11 @@
 //
 //   bazel run --config=bench //steering:ipopt_benchmark
 //
-// Each iteration solves the next of 64 fixed random starts (x, y in [-4, 4],
-// theta in [-pi, pi], v in [-2, 2], goal at the origin); the counters
-// report the median and p90 of the per-problem wall time over all
-// iterations, the mean Ipopt iterations per guess and the failures.
+// Each iteration solves the same 64 fixed random starts (x, y in [-4, 4],
+// theta in [-pi, pi], v in [-2, 2], goal at the origin) with Solve (so
+// "Time" is for 64 problems); the counters report the median, p90 and mean
+// wall time of one problem, the guesses solved per problem (2 unless the
+// fallbacks ran), Ipopt iterations per guess, and the failures.
 //
 // Like //tools:gen_dataset, the binary raises glibc's trim/mmap thresholds
 // at start-up: Ipopt and MUMPS allocate and free large blocks every solve,
@@ -18,6 +19,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <numeric>
 #include <random>
 #include <vector>
 
@@ -59,22 +61,27 @@ void RunCarPff(benchmark::State& state, bool exact_hessian) {
   }
   const std::vector<StateVector> starts = Starts();
   std::vector<double> ms;
-  size_t i = 0;
   double iterations = 0, attempts = 0, failures = 0;
   for (auto _ : state) {
-    const auto t0 = std::chrono::steady_clock::now();
-    absl::StatusOr<CollocationResult> r = (*solver)->Solve(
-        CollocationProblem::Partial(car, starts[i++ % starts.size()], Eigen::Vector2d(0, 0)));
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
-                     .count());
-    if (!r.ok() || !r->ok()) ++failures;
-    if (r.ok()) {
-      for (const CollocationAttempt& a : r->attempts) iterations += a.iterations, ++attempts;
+    for (const StateVector& x0 : starts) {
+      const auto t0 = std::chrono::steady_clock::now();
+      absl::StatusOr<CollocationResult> r =
+          (*solver)->Solve(CollocationProblem::Partial(car, x0, Eigen::Vector2d(0, 0)));
+      ms.push_back(
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+              .count());
+      if (!r.ok() || !r->ok()) ++failures;
+      if (r.ok()) {
+        for (const CollocationAttempt& a : r->attempts) iterations += a.iterations, ++attempts;
+      }
     }
   }
   std::sort(ms.begin(), ms.end());
   state.counters["median_ms"] = ms[ms.size() / 2];
   state.counters["p90_ms"] = ms[std::min(ms.size() - 1, ms.size() * 9 / 10)];
+  state.counters["mean_ms"] =
+      std::accumulate(ms.begin(), ms.end(), 0.0) / static_cast<double>(ms.size());
+  state.counters["guesses_per_problem"] = attempts / static_cast<double>(ms.size());
   state.counters["iters_per_guess"] = attempts > 0 ? iterations / attempts : 0;
   state.counters["failures"] = failures;
 }
@@ -82,8 +89,8 @@ void RunCarPff(benchmark::State& state, bool exact_hessian) {
 void BM_CarPffExactHessian(benchmark::State& state) { RunCarPff(state, true); }
 void BM_CarPffLbfgs(benchmark::State& state) { RunCarPff(state, false); }
 
-BENCHMARK(BM_CarPffExactHessian)->Unit(benchmark::kMillisecond)->MinTime(3.0);
-BENCHMARK(BM_CarPffLbfgs)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+BENCHMARK(BM_CarPffExactHessian)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CarPffLbfgs)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace kinoplan
