@@ -142,6 +142,7 @@ bool LearnedPffSteering::DoSteerPartial(const StateVector& from, const Eigen::Ve
   double best = error(from);
   int best_k = 0;
   for (int k = 0;; ++k) {
+    if (best == 0.0) break;  // already there: the edge is the single start sample
     if (t[k] >= options_.max_duration - 1e-9) break;
     const double t_next = (k + 1) * h;
     const double hk = t_next - t[k];

@@ -104,6 +104,20 @@ TEST_P(LearnedSteeringContractTest, TrajectoryIsDynamicallyConsistentCostIsItsIn
 
 INSTANTIATE_TEST_SUITE_P(Seeds, LearnedSteeringContractTest, ::testing::Values(1, 2, 3));
 
+TEST(LearnedSteeringTest, StartAtTheTargetIsAnEmptyEdge) {
+  KinematicCar car;
+  auto steer = LearnedPffSteering::Create(car, Cost(), RandomModels(4, 1.0));
+  ASSERT_TRUE(steer.ok());
+  const StateVector from = State(1.0, 2.0, 0.3, 1.5);
+  Edge edge;
+  ASSERT_TRUE((*steer)->SteerPartial(from, Eigen::Vector2d(1.0, 2.0), &edge));
+  EXPECT_EQ(edge.trajectory.size(), 1);
+  EXPECT_EQ(edge.cost, 0.0);
+  EXPECT_EQ(edge.duration, 0.0);
+  EXPECT_EQ(edge.end_error, 0.0);
+  EXPECT_TRUE(edge.end_state == from);
+}
+
 TEST(LearnedSteeringTest, ReportsInexactAndNoFullSteering) {
   KinematicCar car;
   auto steer = LearnedPffSteering::Create(car, Cost(), RandomModels(4, 1.0));
