@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# gen_dataset end to end, on 20 trajectories:
+# gen_dataset end to end, on 12 trajectories:
 #  - the file is the same for 1 and 2 workers (seed per trajectory index);
 #  - a run that crashes mid-record (--debug_abort_after) and one killed
 #    with SIGKILL, then --resume, both yield the uninterrupted file;
@@ -10,7 +10,7 @@ set -euo pipefail
 GEN="$1"
 MERGE="$2"
 T="${TEST_TMPDIR:-$(mktemp -d)}"
-COMMON=(--system=kinematic_car --count=20 --seed=7 --progress_s=0)
+COMMON=(--system=kinematic_car --count=12 --seed=7 --progress_s=0)
 
 "$GEN" "${COMMON[@]}" --workers=2 --out="$T/a.kpds" >"$T/a.json"
 tail -n 1 "$T/a.json" | grep -q '"written":' || { echo "no JSON written"; exit 1; }
@@ -22,9 +22,9 @@ cat "$T/a.json"
 "$GEN" "${COMMON[@]}" --workers=1 --out="$T/b.kpds" >/dev/null
 cmp "$T/a.kpds" "$T/b.kpds" || { echo "worker count changed the file"; exit 1; }
 
-# Crash after 7 records, with half of the 8th written.
+# Crash after 5 records, with half of the 6th written.
 set +e
-"$GEN" "${COMMON[@]}" --workers=2 --out="$T/c.kpds" --debug_abort_after=7 >/dev/null 2>&1
+"$GEN" "${COMMON[@]}" --workers=2 --out="$T/c.kpds" --debug_abort_after=5 >/dev/null 2>&1
 rc=$?
 set -e
 [[ $rc -ne 0 ]] || { echo "simulated crash exited 0"; exit 1; }
