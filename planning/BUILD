@@ -163,12 +163,24 @@ cc_library(
 )
 
 cc_library(
+    name = "scenario_limits",
+    srcs = ["scenario_limits.cc"],
+    hdrs = ["scenario_limits.h"],
+    deps = [
+        "//collision:scenario",
+        "//dynamics:kinematic_car",
+        "//dynamics:system",
+    ],
+)
+
+cc_library(
     name = "test_problem",
     testonly = True,
     srcs = ["test_problem.cc"],
     hdrs = ["test_problem.h"],
     deps = [
         ":problem",
+        ":scenario_limits",
         "//base:check",
         "//collision:collision_checker",
         "//collision:scenario",
@@ -278,4 +290,13 @@ sh_test(
     srcs = ["planner_benchmark_smoke_test.sh"],
     args = ["$(location :planner_benchmark)"],
     data = [":planner_benchmark"],
+)
+
+cc_test(
+    name = "scenario_limits_test",
+    srcs = ["scenario_limits_test.cc"],
+    deps = [
+        ":scenario_limits",
+        "//third_party:gtest_main",
+    ],
 )

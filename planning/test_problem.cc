@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "base/check.h"
+#include "planning/scenario_limits.h"
 #include "steering/double_integrator_steering.h"
 
 namespace kinoplan {
@@ -11,18 +12,7 @@ std::unique_ptr<TestProblem> MakeTestProblem(const Scenario& scenario) {
   KINOPLAN_CHECK(scenario.system == "double_integrator_2d") << scenario.system;
   auto p = std::make_unique<TestProblem>();
   p->scenario = scenario;
-  Bounds bounds = Bounds::Unbounded(4, 2);
-  if (scenario.velocity_limits) {
-    for (int i = 2; i < 4; ++i) {
-      bounds.state_lower[i] = (*scenario.velocity_limits)[0];
-      bounds.state_upper[i] = (*scenario.velocity_limits)[1];
-    }
-  }
-  for (size_t i = 0; i < scenario.control_limits.size() && i < 2; ++i) {
-    bounds.control_lower[i] = scenario.control_limits[i][0];
-    bounds.control_upper[i] = scenario.control_limits[i][1];
-  }
-  p->system = std::make_unique<DoubleIntegrator2D>(bounds);
+  p->system = std::make_unique<DoubleIntegrator2D>(DoubleIntegratorBoundsFromScenario(scenario));
   RunningCost cost{scenario.time_weight, scenario.control_weight};
   p->steering = std::make_unique<DoubleIntegrator2DSteering>(*p->system, cost);
   p->planner_checker = std::make_unique<CollisionChecker>(scenario, 1e-4);

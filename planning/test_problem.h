@@ -1,6 +1,6 @@
 // Test-only: a double-integrator PlanningProblem built from a scenario file
-// (the tools build theirs in tools/problem_factory.h; planning/ must not
-// depend on tools/, so the few lines are repeated here).
+// (the tools build theirs with tools/problem_factory.h, which planning/ must
+// not depend on; both take the bounds from planning/scenario_limits.h).
 //
 //   std::unique_ptr<TestProblem> p = LoadTestProblem("data/scenarios/di_forest.json");
 //   PlannerResult r = FmtStar(FmtStarOptions::Pff()).Solve(p->problem, {});

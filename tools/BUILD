@@ -123,6 +123,7 @@ cc_library(
     hdrs = ["problem_factory.h"],
     data = ["//models:car"],  # the car's default learned steering
     deps = [
+        "//planning:scenario_limits",
         "//collision:collision_checker",
         "//collision:scenario",
         "//dynamics:double_integrator",

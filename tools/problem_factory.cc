@@ -7,6 +7,7 @@
 #include "dynamics/double_integrator.h"
 #include "dynamics/kinematic_car.h"
 #include "learning/car_model.h"
+#include "planning/scenario_limits.h"
 #include "steering/double_integrator_steering.h"
 #include "steering/learned_pff_steering.h"
 
@@ -14,38 +15,6 @@ namespace kinoplan {
 namespace {
 
 std::string Where(const Scenario& s) { return s.path.empty() ? s.name : s.path; }
-
-// The scenario's `limits` as System bounds (DI: each velocity component,
-// each control component).
-Bounds DoubleIntegratorBounds(const Scenario& s) {
-  Bounds b = Bounds::Unbounded(4, 2);
-  if (s.velocity_limits) {
-    for (int i = 2; i < 4; ++i) {
-      b.state_lower[i] = (*s.velocity_limits)[0];
-      b.state_upper[i] = (*s.velocity_limits)[1];
-    }
-  }
-  for (size_t i = 0; i < s.control_limits.size() && i < 2; ++i) {
-    b.control_lower[i] = s.control_limits[i][0];
-    b.control_upper[i] = s.control_limits[i][1];
-  }
-  return b;
-}
-
-// The car's `limits`: speed [lo, hi], controls [[omega], [a]]; defaults
-// |v|, |omega|, |a| <= 2.
-Bounds CarBounds(const Scenario& s) {
-  Bounds b = KinematicCar::DefaultBounds();
-  if (s.velocity_limits) {
-    b.state_lower[KinematicCar::kV] = (*s.velocity_limits)[0];
-    b.state_upper[KinematicCar::kV] = (*s.velocity_limits)[1];
-  }
-  for (size_t i = 0; i < s.control_limits.size() && i < 2; ++i) {
-    b.control_lower[i] = s.control_limits[i][0];
-    b.control_upper[i] = s.control_limits[i][1];
-  }
-  return b;
-}
 
 }  // namespace
 
@@ -66,7 +35,7 @@ absl::StatusOr<std::unique_ptr<PlanningSetup>> MakePlanningSetup(
   PlanningProblem& p = setup->problem;
 
   if (scenario.system == "double_integrator_2d") {
-    auto di = std::make_unique<DoubleIntegrator2D>(DoubleIntegratorBounds(scenario));
+    auto di = std::make_unique<DoubleIntegrator2D>(DoubleIntegratorBoundsFromScenario(scenario));
     absl::StatusOr<std::unique_ptr<DoubleIntegrator2DSteering>> steering =
         DoubleIntegrator2DSteering::Create(*di, cost);
     if (!steering.ok()) {
@@ -102,7 +71,7 @@ absl::StatusOr<std::unique_ptr<PlanningSetup>> MakePlanningSetup(
           trained.time_weight, " and control_weight [", trained.control_weight[0], ", ",
           trained.control_weight[1], "]; train models for this cost with //tools:train"));
     }
-    auto car = std::make_unique<KinematicCar>(CarBounds(scenario));
+    auto car = std::make_unique<KinematicCar>(CarBoundsFromScenario(scenario));
     absl::StatusOr<std::unique_ptr<LearnedPffSteering>> steering =
         LearnedPffSteering::Create(*car, cost, std::move(*models));
     if (!steering.ok()) {
