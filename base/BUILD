@@ -6,6 +6,12 @@ cc_library(
     hdrs = ["check.h"],
 )
 
+# Golden-section minimisation of a unimodal function (header only).
+cc_library(
+    name = "golden_section",
+    hdrs = ["golden_section.h"],
+)
+
 # Writes a file atomically: a temporary beside it, then rename.
 cc_library(
     name = "atomic_file",
@@ -22,6 +28,15 @@ cc_test(
     srcs = ["atomic_file_test.cc"],
     deps = [
         ":atomic_file",
+        "//third_party:gtest_main",
+    ],
+)
+
+cc_test(
+    name = "golden_section_test",
+    srcs = ["golden_section_test.cc"],
+    deps = [
+        ":golden_section",
         "//third_party:gtest_main",
     ],
 )

@@ -84,6 +84,7 @@ cc_library(
     testonly = True,
     hdrs = ["double_integrator_test_util.h"],
     deps = [
+        "//base:golden_section",
         ":double_integrator_arc",
         "//dynamics:double_integrator",
         "//dynamics:integrator",
@@ -251,6 +252,7 @@ cc_library(
     srcs = ["learned_pff_steering.cc"],
     hdrs = ["learned_pff_steering.h"],
     deps = [
+        "//base:golden_section",
         ":steering",
         "//dynamics:integrator",
         "//dynamics:kinematic_car",

@@ -14,6 +14,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
+#include "base/golden_section.h"
 #include "dynamics/double_integrator.h"
 #include "dynamics/integrator.h"
 #include "steering/double_integrator_arc.h"
@@ -110,27 +111,10 @@ inline double BruteForceMinimum(const std::function<double(double)>& J, double l
       arg = k;
     }
   }
-  double a = lo * std::pow(ratio, std::max(0, arg - 1));
-  double b = lo * std::pow(ratio, std::min(scan, arg + 1));
-  const double g = (std::sqrt(5.0) - 1.0) / 2.0;
-  double c = b - g * (b - a), d = a + g * (b - a);
-  double fc = J(c), fd = J(d);
-  for (int it = 0; it < 200 && b - a > 1e-15 * b; ++it) {
-    if (fc < fd) {
-      b = d;
-      d = c;
-      fd = fc;
-      c = b - g * (b - a);
-      fc = J(c);
-    } else {
-      a = c;
-      c = d;
-      fc = fd;
-      d = a + g * (b - a);
-      fd = J(d);
-    }
-  }
-  const double t = 0.5 * (a + b);
+  const double a = lo * std::pow(ratio, std::max(0, arg - 1));
+  const double b = lo * std::pow(ratio, std::min(scan, arg + 1));
+  const double t = GoldenSectionMinimize(J, a, b, /*abs_tol=*/0.0, /*rel_tol=*/1e-15,
+                                         /*max_iterations=*/200);
   const double v = J(t);
   if (t_best != nullptr) *t_best = v < best ? t : lo * std::pow(ratio, arg);
   return std::min(v, best);

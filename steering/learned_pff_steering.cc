@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "absl/strings/str_cat.h"
+#include "base/golden_section.h"
 #include "dynamics/integrator.h"
 #include "dynamics/trajectory.h"
 
@@ -168,30 +169,13 @@ bool LearnedPffSteering::DoSteerPartial(const StateVector& from, const Eigen::Ve
   if (options_.refine_end) {
     const auto search = [&](int k, double* tau, StateVector* x_end) {
       // Golden section on (0, h] for the error after holding us[k] from xs[k].
-      const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-      double lo = 0.0, hi = t[k + 1] - t[k];
       const auto f = [&](double s) {
         const double len = (t[k] + s) - t[k];
         return len > 0 ? error(Propagate(xs[k], us[k], len)) : error(xs[k]);
       };
-      double a = hi - g * (hi - lo), b = lo + g * (hi - lo);
-      double fa = f(a), fb = f(b);
-      for (int it = 0; it < 40 && hi - lo > 1e-6; ++it) {
-        if (fa < fb) {
-          hi = b;
-          b = a;
-          fb = fa;
-          a = hi - g * (hi - lo);
-          fa = f(a);
-        } else {
-          lo = a;
-          a = b;
-          fa = fb;
-          b = lo + g * (hi - lo);
-          fb = f(b);
-        }
-      }
-      *tau = (t[k] + 0.5 * (lo + hi)) - t[k];
+      const double mid = GoldenSectionMinimize(f, 0.0, t[k + 1] - t[k], /*abs_tol=*/1e-6,
+                                               /*rel_tol=*/0.0, /*max_iterations=*/40);
+      *tau = (t[k] + mid) - t[k];
       if (*tau <= 0) return std::numeric_limits<double>::infinity();
       *x_end = Propagate(xs[k], us[k], *tau);
       return error(*x_end);
