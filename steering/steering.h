@@ -28,7 +28,9 @@
 #ifndef KINOPLAN_STEERING_STEERING_H_
 #define KINOPLAN_STEERING_STEERING_H_
 
+#include <functional>
 #include <limits>
+#include <utility>
 
 #include <Eigen/Core>
 
@@ -104,7 +106,19 @@ class Steering {
     return DoSteerFull(from, to, edge);
   }
 
+  // A cooperative stop request for long calls (an Ipopt solve can take
+  // seconds): a planner sets it for the duration of its Solve() (and clears
+  // it with nullptr); an implementation that can stop early polls
+  // ShouldStop() inside its call and then fails the call (Steer* returns
+  // false, SegCost* +inf). Cheap closed-form steering ignores it.
+  void set_stop_request(std::function<bool()> stop) { stop_ = std::move(stop); }
+
+ protected:
+  bool ShouldStop() const { return stop_ && stop_(); }
+
  private:
+  std::function<bool()> stop_;
+
   void CheckState(const StateVector& x) const {
     KINOPLAN_CHECK(x.size() == system().state_dim())
         << x.size() << " vs " << system().state_dim();
