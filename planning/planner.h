@@ -105,6 +105,14 @@ class Planner {
 
   PlannerResult Solve(const PlanningProblem& problem, const Termination& termination);
 
+  // OK when this planner (with its options) can plan `problem`: the same
+  // checks Solve() runs first (problem, options, needed capabilities such as
+  // a full-state TPBVP), so a tool can refuse a planner before any work.
+  absl::Status CheckApplicable(const PlanningProblem& problem) const {
+    if (absl::Status s = problem.Validate(); !s.ok()) return s;
+    return ValidateFor(problem);
+  }
+
  private:
   // Options valid and the problem meets the planner's needs (e.g. a full
   // TPBVP); the message names the field or the missing capability.
