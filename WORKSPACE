@@ -2,7 +2,7 @@ workspace(name = "kinoplan")
 
 # Fully offline: Bazel 4.2.3 from Debian, system libraries from Debian, and
 # in-tree stand-ins for the repositories Bazel would otherwise download.
-# See third_party/README.md.
+# See docs/building-offline.md.
 
 local_repository(
     name = "rules_cc",

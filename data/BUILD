@@ -1,5 +1,4 @@
-# Shipped data: copies of ../shared/scenarios (the format is a contract; the
-# copies are byte-identical, see data/scenarios/FORMAT.md).
+# Shipped data: the scenario files and their format (data/scenarios/FORMAT.md).
 package(default_visibility = ["//visibility:public"])
 
 filegroup(
