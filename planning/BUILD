@@ -157,7 +157,9 @@ cc_library(
         ":fmt_star",
         ":kino_rrt_star",
         ":planner",
+        ":planner_registry",
         ":problem",
+        ":setup",
         ":solution_check",
     ],
 )
@@ -167,26 +169,9 @@ cc_library(
     srcs = ["scenario_limits.cc"],
     hdrs = ["scenario_limits.h"],
     deps = [
-        "//collision:scenario",
-        "//dynamics:kinematic_car",
-        "//dynamics:system",
-    ],
-)
-
-cc_library(
-    name = "test_problem",
-    testonly = True,
-    srcs = ["test_problem.cc"],
-    hdrs = ["test_problem.h"],
-    deps = [
-        ":problem",
-        ":scenario_limits",
         "//base:check",
-        "//collision:collision_checker",
         "//collision:scenario",
-        "//dynamics:double_integrator",
-        "//steering",
-        "//steering:double_integrator_steering",
+        "//dynamics:system",
     ],
 )
 
@@ -203,8 +188,9 @@ cc_test(
     deps = [
         ":fmt_star",
         ":kino_rrt_star",
+        ":planner_registry",
+        ":setup",
         ":solution_check",
-        ":test_problem",
         "//third_party:gtest_main",
     ],
 )
@@ -228,7 +214,7 @@ cc_test(
     deps = [
         ":connection_radius",
         ":sampler",
-        ":test_problem",
+        ":setup",
         "//third_party:gtest_main",
     ],
 )
@@ -239,7 +225,7 @@ cc_test(
     srcs = ["tree_test.cc"],
     data = ["//data:scenarios"],
     deps = [
-        ":test_problem",
+        ":setup",
         ":tree",
         "//third_party:gtest_main",
     ],
@@ -252,7 +238,7 @@ cc_test(
     data = ["//data:scenarios"],
     deps = [
         ":edge_checker",
-        ":test_problem",
+        ":setup",
         "//dynamics:double_integrator",
         "//third_party:gtest_main",
     ],
@@ -265,8 +251,8 @@ cc_test(
     data = ["//data:scenarios"],
     deps = [
         ":fmt_star",
+        ":setup",
         ":solution_check",
-        ":test_problem",
         "//third_party:gtest_main",
     ],
 )
@@ -279,7 +265,7 @@ cc_binary(
     deps = [
         ":fmt_star",
         ":kino_rrt_star",
-        ":test_problem",
+        ":setup",
         "//third_party:benchmark_main",
     ],
 )
@@ -297,6 +283,93 @@ cc_test(
     srcs = ["scenario_limits_test.cc"],
     deps = [
         ":scenario_limits",
+        "//third_party:gtest_main",
+    ],
+)
+
+# --- setup, planner_registry: the composition root (scenario -> system,
+# steering, checkers, problem; one entry per system) and the planners by name
+# (one entry per planner). What the command lines, Python and the OMPL
+# bridge build on.
+cc_library(
+    name = "setup",
+    srcs = ["setup.cc"],
+    hdrs = ["setup.h"],
+    deps = [
+        ":problem",
+        ":scenario_limits",
+        "//collision:collision_checker",
+        "//collision:scenario",
+        "//dynamics:double_integrator",
+        "//dynamics:kinematic_car",
+        "//dynamics:system",
+        "//learning:car_model",
+        "//steering",
+        "//steering:double_integrator_steering",
+        "//steering:learned_pff_steering",
+        "//third_party:absl_status",
+        "//third_party:absl_strings",
+    ],
+)
+
+cc_library(
+    name = "planner_registry",
+    srcs = ["planner_registry.cc"],
+    hdrs = ["planner_registry.h"],
+    deps = [
+        ":fmt_star",
+        ":kino_rrt_star",
+        ":planner",
+        ":problem",
+        "//third_party:absl_status",
+        "//third_party:absl_strings",
+    ],
+)
+
+cc_test(
+    name = "setup_test",
+    size = "small",
+    srcs = ["setup_test.cc"],
+    data = [
+        "//data:scenarios",
+        "//models:car",
+    ],
+    deps = [
+        ":setup",
+        "//dynamics:kinematic_car",
+        "//learning:car_model",
+        "//third_party:gtest_main",
+    ],
+)
+
+cc_test(
+    name = "planner_registry_test",
+    size = "small",
+    srcs = ["planner_registry_test.cc"],
+    data = ["//data:scenarios"],
+    deps = [
+        ":fmt_star",
+        ":kino_rrt_star",
+        ":planner_registry",
+        ":setup",
+        "//third_party:gtest_main",
+    ],
+)
+
+# FMT*PFF plans the car with the shipped learned steering, through the setup.
+cc_test(
+    name = "car_planner_test",
+    size = "small",
+    srcs = ["car_planner_test.cc"],
+    data = [
+        "//data:scenarios",
+        "//models:car",
+    ],
+    deps = [
+        ":planner_registry",
+        ":setup",
+        ":solution_check",
+        "//learning:car_model",
         "//third_party:gtest_main",
     ],
 )

@@ -2,7 +2,7 @@
 
 #include "dynamics/double_integrator.h"
 #include "gtest/gtest.h"
-#include "planning/test_problem.h"
+#include "planning/setup.h"
 
 namespace kinoplan {
 namespace {
@@ -14,11 +14,11 @@ StateVector S(double px, double py, double vx, double vy) {
 }
 
 TEST(EdgeChecker, DensifiedPointsLieExactlyOnTheDoubleIntegratorTrajectory) {
-  auto p = LoadTestProblem("data/scenarios/di_forest.json");
+  auto p = LoadPlanningSetup("data/scenarios/di_forest.json", {}).value();
   Edge e;
-  ASSERT_TRUE(p->steering->SteerFull(S(1, 1, 1, 0), S(2.5, 3, -1, 1), &e));
+  ASSERT_TRUE(p->steering().SteerFull(S(1, 1, 1, 0), S(2.5, 3, -1, 1), &e));
   std::vector<Eigen::Vector2d> pts;
-  DensifyPositions(*p->system, e.trajectory, 0.01, &pts);
+  DensifyPositions(p->system(), e.trajectory, 0.01, &pts);
   // Exact flow at the same times.
   const Trajectory& t = e.trajectory;
   int k = 1;
@@ -42,7 +42,7 @@ TEST(EdgeChecker, DensifiedPointsLieExactlyOnTheDoubleIntegratorTrajectory) {
 }
 
 TEST(EdgeChecker, CatchesACurveThatCutsAnObstacleBetweenSamples) {
-  auto p = LoadTestProblem("data/scenarios/di_forest.json");
+  auto p = LoadPlanningSetup("data/scenarios/di_forest.json", {}).value();
   // A fast, strongly curved edge sampled coarsely (0.5 s), whose chords
   // miss a disc that the curve itself enters: build it by hand from the exact
   // flow of a constant control, then place a probe disc on the arc's apex.
@@ -55,12 +55,12 @@ TEST(EdgeChecker, CatchesACurveThatCutsAnObstacleBetweenSamples) {
   }
   // Apex of y(t) = 18 + 4t - 4t^2 at t = 0.5 is the middle SAMPLE; probe the
   // chord-vs-curve gap at t = 0.25 instead: y = 18.75, chord y = 18.5.
-  Scenario s = p->scenario;
+  Scenario s = p->scenario();
   s.obstacles.clear();
   s.obstacles.push_back({Circle{Eigen::Vector2d(11.0, 18.8), 0.1}});
   CollisionChecker probe(s, 0.0);
-  EdgeChecker coarse(*p->system, probe, 0.0);
-  EdgeChecker dense(*p->system, probe, 0.01);
+  EdgeChecker coarse(p->system(), probe, 0.0);
+  EdgeChecker dense(p->system(), probe, 0.01);
   EXPECT_EQ(coarse.Check(t), EdgeVerdict::kValid);  // the chords pass below it
   EXPECT_EQ(dense.Check(t), EdgeVerdict::kCollision);
 }
@@ -69,12 +69,12 @@ TEST(EdgeChecker, RejectsEdgesOutsideTheSystemBounds) {
   absl::StatusOr<Scenario> s = LoadScenario("data/scenarios/di_forest.json");
   ASSERT_TRUE(s.ok());
   s->velocity_limits = std::array<double, 2>{-1.0, 1.0};
-  auto p = MakeTestProblem(*s);
+  auto p = MakePlanningSetup(*s, {}).value();
   Edge e;
-  ASSERT_TRUE(p->steering->SteerFull(S(1, 1, 0, 0), S(6, 1, 3, 0), &e));  // ends at vx = 3
-  EdgeChecker checker(*p->system, *p->problem.collision, 0.01);
+  ASSERT_TRUE(p->steering().SteerFull(S(1, 1, 0, 0), S(6, 1, 3, 0), &e));  // ends at vx = 3
+  EdgeChecker checker(p->system(), *p->problem().collision, 0.01);
   EXPECT_EQ(checker.Check(e.trajectory), EdgeVerdict::kOutOfBounds);
-  ASSERT_TRUE(p->steering->SteerFull(S(1, 1, 0, 0), S(1.5, 1, 0, 0), &e));
+  ASSERT_TRUE(p->steering().SteerFull(S(1, 1, 0, 0), S(1.5, 1, 0, 0), &e));
   EXPECT_EQ(checker.Check(e.trajectory), EdgeVerdict::kValid);
 }
 

@@ -9,13 +9,14 @@
 #include "benchmark/benchmark.h"
 #include "planning/fmt_star.h"
 #include "planning/kino_rrt_star.h"
-#include "planning/test_problem.h"
+#include "planning/setup.h"
 
 namespace kinoplan {
 namespace {
 
-TestProblem& Forest() {
-  static TestProblem* p = LoadTestProblem("data/scenarios/di_forest.json").release();
+const PlanningSetup& Forest() {
+  static const PlanningSetup* p =
+      LoadPlanningSetup("data/scenarios/di_forest.json", {}).value().release();
   return *p;
 }
 
@@ -37,7 +38,7 @@ void Run(benchmark::State& state, Planner& planner) {
   PlannerStats sum, last;
   double cost = 0, solved = 0;
   for (auto _ : state) {
-    PlannerResult r = planner.Solve(Forest().problem, Termination{});
+    PlannerResult r = planner.Solve(Forest().problem(), Termination{});
     last = r.stats;
     sum.total_s += r.stats.total_s;
     sum.segcost_s += r.stats.segcost_s;

@@ -1,9 +1,10 @@
-// One contract suite over every planner (FMT*PFF, kinodynamic FMT*,
-// Kino-RRT*): on di_forest and di_walls with several seeds each solves, and
-// its solution passes the independent CheckSolution; the same seed gives the
-// same result; an enclosed goal gives kNoSolution quickly; a full goal state
-// is reached exactly; a steering without the full TPBVP is refused where it
-// is needed and works with FMT*PFF (with inexact steering) where it is not.
+// One contract suite over every planner of the registry (FMT*PFF,
+// kinodynamic FMT*, Kino-RRT*, ...): on di_forest and di_walls with several
+// seeds each solves, and its solution passes the independent CheckSolution;
+// the same seed gives the same result; an enclosed goal gives kNoSolution
+// quickly; a full goal state is reached exactly; a steering without the full
+// TPBVP is refused where it is needed and works with FMT*PFF (with inexact
+// steering) where it is not.
 #include <chrono>
 #include <memory>
 #include <string>
@@ -12,23 +13,18 @@
 #include "gtest/gtest.h"
 #include "planning/fmt_star.h"
 #include "planning/kino_rrt_star.h"
+#include "planning/planner_registry.h"
+#include "planning/setup.h"
 #include "planning/solution_check.h"
-#include "planning/test_problem.h"
 
 namespace kinoplan {
 namespace {
 
-std::unique_ptr<Planner> MakePlanner(const std::string& name, int samples, uint64_t seed) {
-  if (name == "fmt_pff" || name == "fmt") {
-    FmtStarOptions o = name == "fmt_pff" ? FmtStarOptions::Pff() : FmtStarOptions::Full();
-    o.num_samples = samples;
-    o.seed = seed;
-    return std::make_unique<FmtStar>(o);
-  }
-  KinoRrtStarOptions o;
-  o.max_iterations = samples;
-  o.seed = seed;
-  return std::make_unique<KinoRrtStar>(o);
+std::unique_ptr<Planner> NewPlanner(const std::string& name, int samples, uint64_t seed) {
+  PlannerConfig config;
+  config.samples = samples;
+  config.seed = seed;
+  return MakePlanner(name, config).value();
 }
 
 // Samples that solve the shipped scenarios reliably and keep the suite fast.
@@ -43,14 +39,14 @@ class PlannerContractTest : public testing::TestWithParam<Param> {};
 
 TEST_P(PlannerContractTest, SolvesAndPassesTheIndependentCheck) {
   const auto& [planner_name, scenario, seed] = GetParam();
-  auto p = LoadTestProblem("data/scenarios/" + scenario + ".json");
-  auto planner = MakePlanner(planner_name, SamplesFor(planner_name), seed);
+  auto p = LoadPlanningSetup("data/scenarios/" + scenario + ".json", {}).value();
+  auto planner = NewPlanner(planner_name, SamplesFor(planner_name), seed);
   EXPECT_EQ(planner->name(), planner_name);
-  const PlannerResult r = planner->Solve(p->problem, Termination{});
+  const PlannerResult r = planner->Solve(p->problem(), Termination{});
   ASSERT_EQ(r.status, PlannerStatus::kSolved) << r.message;
   EXPECT_TRUE(std::isfinite(r.cost));
   EXPECT_GT(r.cost, 0.0);
-  const absl::Status check = CheckSolution(p->problem, *p->exact, r.solution, r.cost);
+  const absl::Status check = CheckSolution(p->problem(), p->exact_checker(), r.solution, r.cost);
   EXPECT_TRUE(check.ok()) << check;
   EXPECT_FALSE(r.anytime.empty());
   EXPECT_DOUBLE_EQ(r.anytime.back().cost, r.cost);
@@ -62,7 +58,7 @@ TEST_P(PlannerContractTest, SolvesAndPassesTheIndependentCheck) {
   for (int i = 1; i < r.tree.size(); ++i) {
     const TreeNode& n = r.tree.node(i);
     EXPECT_NEAR(n.cost, r.tree.node(n.parent).cost + n.edge.cost, 1e-9 * (1 + n.cost));
-    EXPECT_NEAR(n.edge.cost, TrajectoryCost(p->problem.cost, n.edge.trajectory),
+    EXPECT_NEAR(n.edge.cost, TrajectoryCost(p->problem().cost, n.edge.trajectory),
                 1e-9 * (1 + n.edge.cost));
   }
   EXPECT_GT(r.stats.segcost_evaluations, 0);
@@ -74,11 +70,9 @@ TEST_P(PlannerContractTest, SolvesAndPassesTheIndependentCheck) {
 TEST_P(PlannerContractTest, SameSeedSameResult) {
   const auto& [planner_name, scenario, seed] = GetParam();
   if (seed != 1) GTEST_SKIP() << "once per planner and scenario";
-  auto p = LoadTestProblem("data/scenarios/" + scenario + ".json");
-  const PlannerResult a =
-      MakePlanner(planner_name, 300, seed)->Solve(p->problem, Termination{});
-  const PlannerResult b =
-      MakePlanner(planner_name, 300, seed)->Solve(p->problem, Termination{});
+  auto p = LoadPlanningSetup("data/scenarios/" + scenario + ".json", {}).value();
+  const PlannerResult a = NewPlanner(planner_name, 300, seed)->Solve(p->problem(), Termination{});
+  const PlannerResult b = NewPlanner(planner_name, 300, seed)->Solve(p->problem(), Termination{});
   EXPECT_EQ(a.status, b.status);
   EXPECT_EQ(a.cost, b.cost);  // bit-identical
   ASSERT_EQ(a.tree.size(), b.tree.size());
@@ -88,16 +82,16 @@ TEST_P(PlannerContractTest, SameSeedSameResult) {
   }
   EXPECT_EQ(a.solution.t, b.solution.t);
   const PlannerResult c =
-      MakePlanner(planner_name, 300, seed + 100)->Solve(p->problem, Termination{});
+      NewPlanner(planner_name, 300, seed + 100)->Solve(p->problem(), Termination{});
   EXPECT_NE(a.samples.front(), c.samples.front()) << "the seed must matter";
 }
 
 TEST_P(PlannerContractTest, EnclosedGoalIsNoSolutionQuickly) {
   const auto& [planner_name, scenario, seed] = GetParam();
   if (seed != 1 || scenario != "di_forest") GTEST_SKIP() << "once per planner";
-  auto p = LoadTestProblem("planning/testdata/di_enclosed.json");
+  auto p = LoadPlanningSetup("planning/testdata/di_enclosed.json", {}).value();
   const auto start = std::chrono::steady_clock::now();
-  const PlannerResult r = MakePlanner(planner_name, 500, seed)->Solve(p->problem, Termination{});
+  const PlannerResult r = NewPlanner(planner_name, 500, seed)->Solve(p->problem(), Termination{});
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_EQ(r.status, PlannerStatus::kNoSolution) << r.message;
@@ -109,23 +103,23 @@ TEST_P(PlannerContractTest, EnclosedGoalIsNoSolutionQuickly) {
 TEST_P(PlannerContractTest, ReachesAFullGoalStateExactly) {
   const auto& [planner_name, scenario, seed] = GetParam();
   if (scenario != "di_forest") GTEST_SKIP() << "once per planner and seed";
-  auto p = LoadTestProblem("planning/testdata/di_stop_at_goal.json");
-  ASSERT_TRUE(p->problem.goal_state.has_value());
+  auto p = LoadPlanningSetup("planning/testdata/di_stop_at_goal.json", {}).value();
+  ASSERT_TRUE(p->problem().goal_state.has_value());
   const PlannerResult r =
-      MakePlanner(planner_name, SamplesFor(planner_name), seed)->Solve(p->problem, Termination{});
+      NewPlanner(planner_name, SamplesFor(planner_name), seed)->Solve(p->problem(), Termination{});
   ASSERT_EQ(r.status, PlannerStatus::kSolved) << r.message;
-  EXPECT_LE((r.solution.x.back() - *p->problem.goal_state).cwiseAbs().maxCoeff(), 1e-9);
-  const absl::Status check = CheckSolution(p->problem, *p->exact, r.solution, r.cost);
+  EXPECT_LE((r.solution.x.back() - *p->problem().goal_state).cwiseAbs().maxCoeff(), 1e-9);
+  const absl::Status check = CheckSolution(p->problem(), p->exact_checker(), r.solution, r.cost);
   EXPECT_TRUE(check.ok()) << check;
 }
 
 TEST_P(PlannerContractTest, TimeLimitIsHonoured) {
   const auto& [planner_name, scenario, seed] = GetParam();
   if (seed != 1 || scenario != "di_walls") GTEST_SKIP() << "once per planner";
-  auto p = LoadTestProblem("data/scenarios/di_walls.json");
+  auto p = LoadPlanningSetup("data/scenarios/di_walls.json", {}).value();
   Termination stop;
   stop.time_limit_s = 0.02;
-  const PlannerResult r = MakePlanner(planner_name, 1000000, seed)->Solve(p->problem, stop);
+  const PlannerResult r = NewPlanner(planner_name, 1000000, seed)->Solve(p->problem(), stop);
   EXPECT_NE(r.status, PlannerStatus::kInvalidInput) << r.message;
   if (!r.solved()) {
     EXPECT_EQ(r.status, PlannerStatus::kTimedOut) << r.message;
@@ -134,14 +128,14 @@ TEST_P(PlannerContractTest, TimeLimitIsHonoured) {
   EXPECT_LT(r.stats.total_s, 0.5);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    AllPlanners, PlannerContractTest,
-    testing::Combine(testing::Values("fmt_pff", "fmt", "kino_rrt_star"),
-                     testing::Values("di_forest", "di_walls"), testing::Values(1, 2, 3)),
-    [](const testing::TestParamInfo<Param>& info) {
-      return std::get<0>(info.param) + "_" + std::get<1>(info.param) + "_seed" +
-             std::to_string(std::get<2>(info.param));
-    });
+INSTANTIATE_TEST_SUITE_P(AllPlanners, PlannerContractTest,
+                         testing::Combine(testing::ValuesIn(PlannerNames()),
+                                          testing::Values("di_forest", "di_walls"),
+                                          testing::Values(1, 2, 3)),
+                         [](const testing::TestParamInfo<Param>& info) {
+                           return std::get<0>(info.param) + "_" + std::get<1>(info.param) +
+                                  "_seed" + std::to_string(std::get<2>(info.param));
+                         });
 
 // A steering like the later learned car steering: PFF only, inexact (ends a
 // little off its target), no full TPBVP. It forwards to the DI closed form
@@ -172,15 +166,15 @@ class InexactPffOnly final : public Steering {
 };
 
 TEST(PlannerCapabilities, InexactPffSteeringPlugsIntoFmtPffWithoutChanges) {
-  auto p = LoadTestProblem("data/scenarios/di_forest.json");
-  InexactPffOnly inexact(p->steering.get());
-  PlanningProblem problem = p->problem;
+  auto p = LoadPlanningSetup("data/scenarios/di_forest.json", {}).value();
+  InexactPffOnly inexact(&p->steering());
+  PlanningProblem problem = p->problem();
   problem.steering = &inexact;
   // The goal edge must end within min(0.3, goal tolerance) of the goal; an
   // offset of 0.1 does.
   const PlannerResult r = FmtStar(FmtStarOptions::Pff()).Solve(problem, Termination{});
   ASSERT_EQ(r.status, PlannerStatus::kSolved) << r.message;
-  const absl::Status check = CheckSolution(problem, *p->exact, r.solution, r.cost);
+  const absl::Status check = CheckSolution(problem, p->exact_checker(), r.solution, r.cost);
   EXPECT_TRUE(check.ok()) << check;
   // Nodes sit where the steering ended, not on their samples.
   int off = 0;
@@ -189,17 +183,17 @@ TEST(PlannerCapabilities, InexactPffSteeringPlugsIntoFmtPffWithoutChanges) {
 }
 
 TEST(PlannerCapabilities, PlannersNeedingTheFullTpbvpRefuseWithoutIt) {
-  auto p = LoadTestProblem("data/scenarios/di_forest.json");
-  InexactPffOnly inexact(p->steering.get());
-  PlanningProblem problem = p->problem;
+  auto p = LoadPlanningSetup("data/scenarios/di_forest.json", {}).value();
+  InexactPffOnly inexact(&p->steering());
+  PlanningProblem problem = p->problem();
   problem.steering = &inexact;
   for (const char* name : {"fmt", "kino_rrt_star"}) {
-    const PlannerResult r = MakePlanner(name, 100, 1)->Solve(problem, Termination{});
+    const PlannerResult r = NewPlanner(name, 100, 1)->Solve(problem, Termination{});
     EXPECT_EQ(r.status, PlannerStatus::kInvalidInput) << name;
     EXPECT_NE(r.message.find("supports_full"), std::string::npos) << r.message;
   }
   // A full goal state needs it for FMT*PFF as well.
-  problem.goal_state = StateVector(p->problem.start.size());
+  problem.goal_state = StateVector(p->problem().start.size());
   *problem.goal_state << problem.goal_position, 0, 0;
   const PlannerResult r = FmtStar(FmtStarOptions::Pff()).Solve(problem, Termination{});
   EXPECT_EQ(r.status, PlannerStatus::kInvalidInput);
@@ -207,8 +201,8 @@ TEST(PlannerCapabilities, PlannersNeedingTheFullTpbvpRefuseWithoutIt) {
 }
 
 TEST(PlannerCapabilities, BadInputIsInvalidInputNotACrash) {
-  auto p = LoadTestProblem("data/scenarios/di_forest.json");
-  PlanningProblem problem = p->problem;
+  auto p = LoadPlanningSetup("data/scenarios/di_forest.json", {}).value();
+  PlanningProblem problem = p->problem();
   problem.start[0] = 4.0;  // inside the circle at (4, 4)
   problem.start[1] = 4.0;
   PlannerResult r = FmtStar(FmtStarOptions::Pff()).Solve(problem, Termination{});
@@ -216,12 +210,12 @@ TEST(PlannerCapabilities, BadInputIsInvalidInputNotACrash) {
   EXPECT_NE(r.message.find("problem.start"), std::string::npos) << r.message;
   FmtStarOptions bad;
   bad.num_samples = 0;
-  r = FmtStar(bad).Solve(p->problem, Termination{});
+  r = FmtStar(bad).Solve(p->problem(), Termination{});
   EXPECT_EQ(r.status, PlannerStatus::kInvalidInput);
   EXPECT_NE(r.message.find("num_samples"), std::string::npos) << r.message;
   KinoRrtStarOptions bad_rrt;
   bad_rrt.steer_tolerance = -1;
-  r = KinoRrtStar(bad_rrt).Solve(p->problem, Termination{});
+  r = KinoRrtStar(bad_rrt).Solve(p->problem(), Termination{});
   EXPECT_EQ(r.status, PlannerStatus::kInvalidInput);
   EXPECT_NE(r.message.find("steer_tolerance"), std::string::npos) << r.message;
 }

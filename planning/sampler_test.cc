@@ -2,14 +2,14 @@
 
 #include "gtest/gtest.h"
 #include "planning/connection_radius.h"
-#include "planning/test_problem.h"
+#include "planning/setup.h"
 
 namespace kinoplan {
 namespace {
 
 TEST(Sampler, PositionsAreFreeInTheWorkspaceAndDeterministic) {
-  auto p = LoadTestProblem("data/scenarios/di_forest.json");
-  PositionSampler sampler(*p->problem.collision);
+  auto p = LoadPlanningSetup("data/scenarios/di_forest.json", {}).value();
+  PositionSampler sampler(*p->problem().collision);
   Rng a(5), b(5), c(6);
   double mean_x = 0;
   for (int i = 0; i < 5000; ++i) {
@@ -19,7 +19,7 @@ TEST(Sampler, PositionsAreFreeInTheWorkspaceAndDeterministic) {
     ASSERT_TRUE(sampler.Sample(&c, &pc));
     EXPECT_EQ(pa, pb);
     if (i == 0) EXPECT_NE(pa, pc);
-    EXPECT_TRUE(p->problem.collision->PointFree(pa));
+    EXPECT_TRUE(p->problem().collision->PointFree(pa));
     mean_x += pa.x() / 5000;
   }
   EXPECT_NEAR(mean_x, 10.0, 0.5);  // roughly uniform over [0, 20]
@@ -27,15 +27,15 @@ TEST(Sampler, PositionsAreFreeInTheWorkspaceAndDeterministic) {
 }
 
 TEST(Sampler, FullStatesHaveVelocitiesInTheDefaultBox) {
-  auto p = LoadTestProblem("data/scenarios/di_forest.json");
-  FullStateSampler sampler(p->problem);
+  auto p = LoadPlanningSetup("data/scenarios/di_forest.json", {}).value();
+  FullStateSampler sampler(p->problem());
   Rng rng(1);
   double lo = 0, hi = 0;
   for (int i = 0; i < 5000; ++i) {
     StateVector x;
     ASSERT_TRUE(sampler.Sample(&rng, &x));
     ASSERT_EQ(x.size(), 4);
-    EXPECT_TRUE(p->problem.collision->PointFree(x.head<2>()));
+    EXPECT_TRUE(p->problem().collision->PointFree(x.head<2>()));
     for (int k = 2; k < 4; ++k) {
       EXPECT_GE(x[k], -2.0);
       EXPECT_LT(x[k], 2.0);
@@ -72,11 +72,11 @@ TEST(ConnectionRadius, MatchesTheFormula) {
 }
 
 TEST(Sampler, FreeAreaEstimateOfDiForest) {
-  auto p = LoadTestProblem("data/scenarios/di_forest.json");
+  auto p = LoadPlanningSetup("data/scenarios/di_forest.json", {}).value();
   // 400 minus the twelve discs (margin 1e-4, no overlaps): 400 - pi sum r^2.
   const double discs = M_PI * (1.2 * 1.2 + 1.0 + 1.5 * 1.5 + 1.0 + 1.4 * 1.4 + 1.6 * 1.6 +
                                1.3 * 1.3 + 1.2 * 1.2 + 1.0 + 1.5 * 1.5 + 1.1 * 1.1 + 0.8 * 0.8);
-  EXPECT_NEAR(EstimateFreeArea(*p->problem.collision, 200000), 400.0 - discs, 2.0);
+  EXPECT_NEAR(EstimateFreeArea(*p->problem().collision, 200000), 400.0 - discs, 2.0);
 }
 
 }  // namespace

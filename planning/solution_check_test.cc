@@ -4,7 +4,7 @@
 
 #include "gtest/gtest.h"
 #include "planning/fmt_star.h"
-#include "planning/test_problem.h"
+#include "planning/setup.h"
 
 namespace kinoplan {
 namespace {
@@ -12,17 +12,19 @@ namespace {
 class SolutionCheckTest : public testing::Test {
  protected:
   void SetUp() override {
-    p_ = LoadTestProblem("data/scenarios/di_forest.json");
+    p_ = LoadPlanningSetup("data/scenarios/di_forest.json", {}).value();
+    problem_ = p_->problem();
     FmtStarOptions o;
     o.num_samples = 500;
-    r_ = FmtStar(o).Solve(p_->problem, Termination{});
+    r_ = FmtStar(o).Solve(problem_, Termination{});
     ASSERT_TRUE(r_.solved()) << r_.message;
   }
   std::string Check(const Trajectory& t, double cost) {
-    const absl::Status s = CheckSolution(p_->problem, *p_->exact, t, cost);
+    const absl::Status s = CheckSolution(problem_, p_->exact_checker(), t, cost);
     return s.ok() ? "" : std::string(s.message());
   }
-  std::unique_ptr<TestProblem> p_;
+  std::unique_ptr<PlanningSetup> p_;
+  PlanningProblem problem_;  // a copy, for tests that change the start
   PlannerResult r_;
 };
 
@@ -35,7 +37,7 @@ TEST_F(SolutionCheckTest, RejectsAWrongCost) {
 TEST_F(SolutionCheckTest, RejectsControlsThatDoNotProduceTheStates) {
   Trajectory t = r_.solution;
   t.u[t.size() / 2] *= 1.01;
-  EXPECT_NE(Check(t, TrajectoryCost(p_->problem.cost, t)).find("re-simulated state"),
+  EXPECT_NE(Check(t, TrajectoryCost(problem_.cost, t)).find("re-simulated state"),
             std::string::npos);
 }
 
@@ -48,7 +50,7 @@ TEST_F(SolutionCheckTest, RejectsAWrongStartAndAMissedGoal) {
   half.t.resize(n);
   half.x.resize(n);
   half.u.resize(n);
-  EXPECT_NE(Check(half, TrajectoryCost(p_->problem.cost, half)).find("goal"), std::string::npos);
+  EXPECT_NE(Check(half, TrajectoryCost(problem_.cost, half)).find("goal"), std::string::npos);
 }
 
 TEST_F(SolutionCheckTest, RejectsGapsBetweenSamples) {
@@ -59,16 +61,16 @@ TEST_F(SolutionCheckTest, RejectsGapsBetweenSamples) {
   t.t.erase(t.t.begin() + i);
   t.x.erase(t.x.begin() + i);
   t.u.erase(t.u.begin() + i);
-  EXPECT_NE(Check(t, TrajectoryCost(p_->problem.cost, t)).find("apart"), std::string::npos);
+  EXPECT_NE(Check(t, TrajectoryCost(problem_.cost, t)).find("apart"), std::string::npos);
 }
 
 TEST_F(SolutionCheckTest, RejectsACollidingTrajectoryThatIsOtherwiseConsistent) {
   // Constant velocity (1, 1) from the start through the disc at (4, 4), r 1.2.
   Trajectory t;
-  StateVector x = p_->problem.start;
+  StateVector x = problem_.start;
   x[2] = 1;
   x[3] = 1;
-  p_->problem.start = x;
+  problem_.start = x;
   const ControlVector u = ControlVector::Zero(2);
   for (int i = 0; i <= 20 * 18; ++i) {
     StateVector y = x;
@@ -76,16 +78,16 @@ TEST_F(SolutionCheckTest, RejectsACollidingTrajectoryThatIsOtherwiseConsistent) 
     y[1] += 0.05 * i;
     t.Append(0.05 * i, y, u);
   }
-  EXPECT_NE(Check(t, TrajectoryCost(p_->problem.cost, t)).find("collides"), std::string::npos);
+  EXPECT_NE(Check(t, TrajectoryCost(problem_.cost, t)).find("collides"), std::string::npos);
 }
 
 TEST_F(SolutionCheckTest, RejectsControlsOutsideTheBounds) {
   absl::StatusOr<Scenario> s = LoadScenario("data/scenarios/di_forest.json");
   ASSERT_TRUE(s.ok());
   s->control_limits = {{-0.01, 0.01}, {-0.01, 0.01}};
-  auto bounded = MakeTestProblem(*s);
+  auto bounded = MakePlanningSetup(*s, {}).value();
   const absl::Status st =
-      CheckSolution(bounded->problem, *bounded->exact, r_.solution, r_.cost);
+      CheckSolution(bounded->problem(), bounded->exact_checker(), r_.solution, r_.cost);
   EXPECT_NE(std::string(st.message()).find("bounds"), std::string::npos) << st;
 }
 

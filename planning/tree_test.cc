@@ -1,7 +1,7 @@
 #include "planning/tree.h"
 
 #include "gtest/gtest.h"
-#include "planning/test_problem.h"
+#include "planning/setup.h"
 
 namespace kinoplan {
 namespace {
@@ -13,9 +13,9 @@ StateVector S(double px, double py, double vx, double vy) {
 }
 
 TEST(Tree, CostsPathsAndRewiring) {
-  auto p = LoadTestProblem("data/scenarios/di_forest.json");
-  const System& sys = *p->system;
-  Steering& steer = *p->steering;
+  auto p = LoadPlanningSetup("data/scenarios/di_forest.json", {}).value();
+  const System& sys = p->system();
+  Steering& steer = p->steering();
   Tree tree;
   const int root = tree.AddRoot(sys, S(1, 1, 0, 0));
   Edge e1, e2, e3;
@@ -34,7 +34,7 @@ TEST(Tree, CostsPathsAndRewiring) {
   EXPECT_EQ(path.x.front(), tree.node(root).state);
   EXPECT_EQ(path.x.back(), tree.node(b).state);
   EXPECT_NEAR(path.t.back(), e1.duration + e2.duration, 1e-12);
-  EXPECT_NEAR(TrajectoryCost(p->problem.cost, path), tree.node(b).cost, 1e-9);
+  EXPECT_NEAR(TrajectoryCost(p->problem().cost, path), tree.node(b).cost, 1e-9);
   for (int i = 0; i + 1 < path.size(); ++i) EXPECT_LE(path.t[i + 1] - path.t[i], 0.05 + 1e-12);
   // The PFF control jumps at the boundary (it ends at zero, restarts non-zero):
   // the boundary sample appears twice, same t and x, controls before/after.
@@ -66,7 +66,7 @@ TEST(Tree, CostsPathsAndRewiring) {
   EXPECT_FALSE(tree.IsAncestor(b, c));
   const Trajectory rewired = tree.PathTo(b);
   ASSERT_TRUE(ValidateTrajectory(sys, rewired).ok());
-  EXPECT_NEAR(TrajectoryCost(p->problem.cost, rewired), tree.node(b).cost, 1e-9);
+  EXPECT_NEAR(TrajectoryCost(p->problem().cost, rewired), tree.node(b).cost, 1e-9);
 
   // A goal leaf moves to a new parent with a new end state.
   Edge g;
@@ -78,20 +78,20 @@ TEST(Tree, CostsPathsAndRewiring) {
 }
 
 TEST(TreeDeathTest, RefusesCyclesAndDetachedEdges) {
-  auto p = LoadTestProblem("data/scenarios/di_forest.json");
-  const System& sys = *p->system;
+  auto p = LoadPlanningSetup("data/scenarios/di_forest.json", {}).value();
+  const System& sys = p->system();
   Tree tree;
   tree.AddRoot(sys, S(1, 1, 0, 0));
   Edge e;
-  ASSERT_TRUE(p->steering->SteerPartial(S(5, 5, 0, 0), {6, 6}, &e));
+  ASSERT_TRUE(p->steering().SteerPartial(S(5, 5, 0, 0), {6, 6}, &e));
   EXPECT_DEATH(tree.AddChild(sys, 0, e), "starts");
   Edge ok1, ok2;
-  ASSERT_TRUE(p->steering->SteerPartial(tree.node(0).state, {2, 1}, &ok1));
+  ASSERT_TRUE(p->steering().SteerPartial(tree.node(0).state, {2, 1}, &ok1));
   const int a = tree.AddChild(sys, 0, ok1);
-  ASSERT_TRUE(p->steering->SteerPartial(tree.node(a).state, {2, 2}, &ok2));
+  ASSERT_TRUE(p->steering().SteerPartial(tree.node(a).state, {2, 2}, &ok2));
   const int b = tree.AddChild(sys, a, ok2);
   Edge back;
-  ASSERT_TRUE(p->steering->SteerFull(tree.node(b).state, tree.node(a).state, &back));
+  ASSERT_TRUE(p->steering().SteerFull(tree.node(b).state, tree.node(a).state, &back));
   EXPECT_DEATH(tree.Reparent(sys, a, b, back), "cycle");
 }
 

@@ -118,28 +118,6 @@ sh_test(
 # --- plan, fmt_pff, fmt_star, kino_rrt_star, compare (planning): planners on
 # scenario files; result.json, plan.svg, compare.csv/svg.
 cc_library(
-    name = "problem_factory",
-    srcs = ["problem_factory.cc"],
-    hdrs = ["problem_factory.h"],
-    data = ["//models:car"],  # the car's default learned steering
-    deps = [
-        "//planning:scenario_limits",
-        "//collision:collision_checker",
-        "//collision:scenario",
-        "//dynamics:double_integrator",
-        "//dynamics:kinematic_car",
-        "//dynamics:system",
-        "//learning:car_model",
-        "//planning:problem",
-        "//steering",
-        "//steering:double_integrator_steering",
-        "//steering:learned_pff_steering",
-        "//third_party:absl_status",
-        "//third_party:absl_strings",
-    ],
-)
-
-cc_library(
     name = "svg",
     srcs = ["svg.cc"],
     hdrs = ["svg.h"],
@@ -162,11 +140,13 @@ cc_library(
     name = "plan_lib",
     srcs = ["plan_lib.cc"],
     hdrs = ["plan_lib.h"],
+    data = ["//models:car"],  # the default of --model_dir (MakeToolSetup)
     deps = [
         "//collision:scenario",
-        "//planning:fmt_star",
-        "//planning:kino_rrt_star",
+        "//learning:car_model",
         "//planning:planner",
+        "//planning:planner_registry",
+        "//planning:setup",
         "//third_party:absl_status",
         "//third_party:absl_strings",
         "//third_party:json",
@@ -180,10 +160,10 @@ cc_library(
     deps = [
         ":flag_check",
         ":plan_lib",
-        ":problem_factory",
         ":svg",
         "//base:atomic_file",
         "//collision:scenario",
+        "//planning:planner_registry",
         "//planning:solution_check",
         "//third_party:absl_flags",
         "//third_party:absl_strings",
@@ -207,10 +187,10 @@ cc_binary(
     deps = [
         ":flag_check",
         ":plan_lib",
-        ":problem_factory",
         ":svg",
         "//base:atomic_file",
         "//collision:scenario",
+        "//planning:planner_registry",
         "//planning:solution_check",
         "//third_party:absl_flags",
         "//third_party:absl_strings",
@@ -251,11 +231,11 @@ cc_binary(
     deps = [
         ":flag_check",
         ":plan_lib",
-        ":problem_factory",
         ":svg",
         "//base:atomic_file",
         "//collision:random_scenario",
         "//collision:scenario",
+        "//planning:planner_registry",
         "//planning:solution_check",
         "//third_party:absl_flags",
         "//third_party:absl_strings",

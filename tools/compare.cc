@@ -1,12 +1,14 @@
 // //tools:compare — cost against planning time for several planners.
 //
-//   compare --scenario=FILE --planners=fmt_pff,fmt,kino_rrt_star --seeds=K --out=DIR
+//   compare --scenario=FILE [--planners=NAME,...] --seeds=K --out=DIR
 //           [--samples_list=250,500,1000,2000,4000] [--rrt_iterations=4000]
 //
-// Sweeps planning effort: the FMT* family runs once per seed and sample
-// count; Kino-RRT* runs once per seed for --rrt_iterations and contributes its
-// anytime log. Writes DIR/compare.csv (planner, seed, samples, time_s, cost;
-// cost empty when unsolved; for Kino-RRT* `samples` is the iteration of the
+// --planners: names of planning/planner_registry.h (default: all of them).
+// Sweeps planning effort: a planner that is not anytime (the FMT* family)
+// runs once per seed and sample count; an anytime one (Kino-RRT*) runs once
+// per seed for --rrt_iterations and contributes its anytime log.
+// Writes DIR/compare.csv (planner, seed, samples, time_s, cost; cost empty
+// when unsolved; for Kino-RRT* `samples` is the iteration of the
 // improvement), DIR/compare.svg, and DIR/ratios.csv. Every solution passes
 // the independent CheckSolution (a failure exits 1).
 //
@@ -36,17 +38,19 @@
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
 #include "base/atomic_file.h"
 #include "collision/scenario.h"
+#include "planning/planner_registry.h"
 #include "planning/solution_check.h"
 #include "tools/flag_check.h"
 #include "tools/plan_lib.h"
-#include "tools/problem_factory.h"
 #include "tools/svg.h"
 
 ABSL_FLAG(std::string, scenario, "", "scenario file");
-ABSL_FLAG(std::string, planners, "fmt_pff,fmt,kino_rrt_star", "comma-separated planners");
+ABSL_FLAG(std::string, planners, absl::StrJoin(kinoplan::PlannerNames(), ","),
+          "comma-separated planners");
 ABSL_FLAG(int, seeds, 10, "seeds 1..K");
 ABSL_FLAG(std::string, samples_list, "250,500,1000,2000,4000", "FMT* sample counts");
 ABSL_FLAG(int, rrt_iterations, 4000, "Kino-RRT* iterations per seed");
@@ -58,6 +62,8 @@ namespace kinoplan {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// The planner the others are compared with (ratios.csv): the paper's.
+constexpr char kReference[] = "fmt_pff";
 
 int Bad(const std::string& m) {
   std::cerr << "error: " << m << "\n";
@@ -108,7 +114,8 @@ double MedianAt(const std::vector<Run>& runs, bool anytime, int seeds, double t)
 
 int CompareMain(int argc, char** argv) {
   absl::SetProgramUsageMessage(
-      "compare --scenario=FILE --planners=fmt_pff,fmt,kino_rrt_star --seeds=K --out=DIR");
+      absl::StrCat("compare --scenario=FILE --planners=", absl::StrJoin(PlannerNames(), ","),
+                   " --seeds=K --out=DIR"));
   CheckFlagsOrExit2(argc, argv);
   absl::ParseCommandLine(argc, argv);
   const std::string scenario_path = ResolveUserPath(absl::GetFlag(FLAGS_scenario));
@@ -138,30 +145,29 @@ int CompareMain(int argc, char** argv) {
   }
   absl::StatusOr<Scenario> scenario = LoadScenario(scenario_path);
   if (!scenario.ok()) return Bad(std::string(scenario.status().message()));
-  ProblemFactoryOptions fo;
-  fo.model_dir = ResolveUserPath(absl::GetFlag(FLAGS_model_dir));
-  absl::StatusOr<std::unique_ptr<PlanningSetup>> setup = MakePlanningSetup(*scenario, fo);
+  absl::StatusOr<std::unique_ptr<PlanningSetup>> setup =
+      MakeToolSetup(*scenario, absl::GetFlag(FLAGS_model_dir));
   if (!setup.ok()) return Bad(std::string(setup.status().message()));
 
   std::map<std::string, std::vector<Run>> runs;
   std::string csv = "planner,seed,samples,time_s,cost\n";
   for (const std::string& planner : planners) {
-    const bool anytime = planner == "kino_rrt_star";
+    const bool anytime = FindPlanner(planner)->anytime;
     for (int seed = 1; seed <= seeds; ++seed) {
       const std::vector<int> counts = anytime ? std::vector<int>{rrt_iterations} : sample_counts;
       for (int n : counts) {
         PlanRequest req;
         req.planner = planner;
-        req.samples = n;
-        req.seed = seed;
-        req.radius = absl::GetFlag(FLAGS_radius);
+        req.config.samples = n;
+        req.config.seed = seed;
+        req.config.radius = absl::GetFlag(FLAGS_radius);
         absl::StatusOr<std::unique_ptr<Planner>> p = MakePlanner(req);
         if (!p.ok()) return Bad(std::string(p.status().message()));
-        const PlannerResult r = (*p)->Solve((*setup)->problem, req.MakeTermination());
+        const PlannerResult r = (*p)->Solve((*setup)->problem(), req.MakeTermination());
         if (r.status == PlannerStatus::kInvalidInput) return Bad(r.message);
         if (r.solved()) {
           const absl::Status check =
-              CheckSolution((*setup)->problem, *(*setup)->exact_checker, r.solution, r.cost);
+              CheckSolution((*setup)->problem(), (*setup)->exact_checker(), r.solution, r.cost);
           if (!check.ok()) {
             std::cerr << "BUG: " << planner << " seed " << seed << " n " << n << ": "
                       << check.message() << "\n";
@@ -206,7 +212,7 @@ int CompareMain(int argc, char** argv) {
     const std::vector<Run>& rs = runs[planner];
     CompareCurve c;
     c.planner = planner;
-    if (planner == "kino_rrt_star") {
+    if (FindPlanner(planner)->anytime) {
       double first = kInf, last = 0;
       for (const Run& r : rs) {
         first = std::min(first, r.time_s);
@@ -242,26 +248,28 @@ int CompareMain(int argc, char** argv) {
   }
 
   // Ratio table at FMT*PFF's points.
-  std::string ratios = "samples,time_s,fmt_pff_median_cost";
+  std::string ratios = absl::StrCat("samples,time_s,", kReference, "_median_cost");
   for (const std::string& p : planners) {
-    if (p != "fmt_pff") absl::StrAppend(&ratios, ",", p, "_median_cost,", p, "_over_fmt_pff");
+    if (p != kReference) {
+      absl::StrAppend(&ratios, ",", p, "_median_cost,", p, "_over_", kReference);
+    }
   }
   ratios += "\n";
   bool claim = true;
-  if (runs.count("fmt_pff")) {
-    std::printf("%-8s %-10s %-12s", "samples", "time_s", "fmt_pff");
+  if (runs.count(kReference)) {
+    std::printf("%-8s %-10s %-12s", "samples", "time_s", kReference);
     for (const std::string& p : planners) {
-      if (p != "fmt_pff") std::printf(" %-14s %-8s", p.c_str(), "ratio");
+      if (p != kReference) std::printf(" %-14s %-8s", p.c_str(), "ratio");
     }
     std::printf("\n");
     for (size_t k = 0; k < sample_counts.size(); ++k) {
-      const auto [t, c] = fmt_points["fmt_pff"][k];
+      const auto [t, c] = fmt_points[kReference][k];
       if (!std::isfinite(c)) continue;
       absl::StrAppendFormat(&ratios, "%d,%.6f,%.6g", sample_counts[k], t, c);
       std::printf("%-8d %-10.4f %-12.5g", sample_counts[k], t, c);
       for (const std::string& p : planners) {
-        if (p == "fmt_pff") continue;
-        const double o = MedianAt(runs[p], p == "kino_rrt_star", seeds, t);
+        if (p == kReference) continue;
+        const double o = MedianAt(runs[p], FindPlanner(p)->anytime, seeds, t);
         const double ratio = o / c;
         if (!(ratio > 1)) claim = false;
         absl::StrAppendFormat(&ratios, ",%.6g,%.4f", o, ratio);

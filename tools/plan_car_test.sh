@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # FMT*PFF plans the car with the shipped learned steering (//models:car, the
-# default of tools/problem_factory): on car_forest and car_walls the plan is
+# default of --model_dir): on car_forest and car_walls the plan is
 # solved and passes the independent solution check (re-simulation, collisions
 # at 0.01 s, goal tolerance, no gaps, cost = integral); the same seed gives
 # the same result.json (timings aside); a missing model directory and a cost

@@ -4,38 +4,37 @@
 #include <cstdlib>
 
 #include "absl/strings/str_cat.h"
-#include "planning/fmt_star.h"
-#include "planning/kino_rrt_star.h"
+#include "learning/car_model.h"
 
 namespace kinoplan {
 
 absl::Status PlanRequest::Validate() const {
-  if (planner != "fmt_pff" && planner != "fmt" && planner != "kino_rrt_star") {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "--planner: unknown planner \"", planner, "\" (fmt_pff, fmt or kino_rrt_star)"));
+  if (absl::Status s = CheckPlannerName(planner); !s.ok()) {
+    return absl::InvalidArgumentError(absl::StrCat("--planner: ", s.message()));
   }
-  if (samples < 1) {
-    return absl::InvalidArgumentError(absl::StrCat("--samples: must be >= 1, got ", samples));
+  const PlannerConfig& c = config;
+  if (c.samples < 1) {
+    return absl::InvalidArgumentError(absl::StrCat("--samples: must be >= 1, got ", c.samples));
   }
-  if (!(radius >= 0) || !std::isfinite(radius)) {
+  if (!(c.radius >= 0) || !std::isfinite(c.radius)) {
     return absl::InvalidArgumentError(
-        absl::StrCat("--radius: must be finite and >= 0 (0 = default), got ", radius));
+        absl::StrCat("--radius: must be finite and >= 0 (0 = default), got ", c.radius));
   }
   if (!(time_limit_s > 0)) {
     return absl::InvalidArgumentError(
         absl::StrCat("--time_limit: must be > 0 seconds, got ", time_limit_s));
   }
-  if (!(steer_tolerance > 0) || !std::isfinite(steer_tolerance)) {
+  if (!(c.steer_tolerance > 0) || !std::isfinite(c.steer_tolerance)) {
     return absl::InvalidArgumentError(
-        absl::StrCat("--steer_tolerance: must be finite and > 0, got ", steer_tolerance));
+        absl::StrCat("--steer_tolerance: must be finite and > 0, got ", c.steer_tolerance));
   }
-  if (!(max_radius > 0)) {
+  if (!(c.max_radius > 0)) {
     return absl::InvalidArgumentError(
-        absl::StrCat("--max_radius: must be > 0, got ", max_radius));
+        absl::StrCat("--max_radius: must be > 0, got ", c.max_radius));
   }
-  if (!(collision_resolution_s >= 0) || !std::isfinite(collision_resolution_s)) {
+  if (!(c.collision_resolution_s >= 0) || !std::isfinite(c.collision_resolution_s)) {
     return absl::InvalidArgumentError(absl::StrCat(
-        "--collision_resolution: must be finite and >= 0, got ", collision_resolution_s));
+        "--collision_resolution: must be finite and >= 0, got ", c.collision_resolution_s));
   }
   return absl::OkStatus();
 }
@@ -48,26 +47,22 @@ Termination PlanRequest::MakeTermination() const {
 
 absl::StatusOr<std::unique_ptr<Planner>> MakePlanner(const PlanRequest& r) {
   if (absl::Status s = r.Validate(); !s.ok()) return s;
-  if (r.planner == "kino_rrt_star") {
-    KinoRrtStarOptions o;
-    o.max_iterations = r.samples;
-    o.seed = r.seed;
-    o.radius = r.radius;
-    o.steer_tolerance = r.steer_tolerance;
-    o.max_radius = r.max_radius;
-    o.collision_resolution_s = r.collision_resolution_s;
-    if (absl::Status s = o.Validate(); !s.ok()) return s;
-    return std::unique_ptr<Planner>(new KinoRrtStar(o));
+  return MakePlanner(r.planner, r.config);
+}
+
+absl::StatusOr<std::unique_ptr<PlanningSetup>> MakeToolSetup(const Scenario& scenario,
+                                                             const std::string& model_dir_flag) {
+  SetupOptions o;
+  o.model_dir = ResolveUserPath(model_dir_flag);
+  if (o.model_dir.empty() && SystemNeedsModelDir(scenario.system)) {
+    absl::StatusOr<std::string> shipped = FindShippedCarModels();
+    if (!shipped.ok()) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          scenario.path.empty() ? scenario.name : scenario.path, ": ", shipped.status().message()));
+    }
+    o.model_dir = *shipped;
   }
-  FmtStarOptions o = r.planner == "fmt" ? FmtStarOptions::Full() : FmtStarOptions::Pff();
-  o.num_samples = r.samples;
-  o.seed = r.seed;
-  o.radius = r.radius;
-  o.steer_tolerance = r.steer_tolerance;
-  o.max_radius = r.max_radius;
-  o.collision_resolution_s = r.collision_resolution_s;
-  if (absl::Status s = o.Validate(); !s.ok()) return s;
-  return std::unique_ptr<Planner>(new FmtStar(o));
+  return MakePlanningSetup(scenario, o);
 }
 
 nlohmann::json TrajectoryJson(const Trajectory& traj) {
@@ -88,8 +83,8 @@ nlohmann::json ResultJson(const PlanRequest& request, const Scenario& scenario,
   j["scenario"] = scenario.name;
   j["scenario_file"] = scenario.path;
   j["planner"] = request.planner;
-  j["seed"] = request.seed;
-  j["samples"] = request.samples;
+  j["seed"] = request.config.seed;
+  j["samples"] = request.config.samples;
   j["radius"] = r.radius;
   j["status"] = PlannerStatusName(r.status);
   j["message"] = r.message;

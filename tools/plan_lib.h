@@ -1,10 +1,11 @@
 // What //tools:plan, //tools:compare and the thin planner binaries share (no
 // flags here: tools/plan_main.cc reads them).
 //
-//   PlanRequest req;  req.planner = "fmt_pff";  req.samples = 1000;  req.seed = 1;
+//   PlanRequest req;  req.planner = "fmt_pff";  req.config.samples = 1000;
+//   absl::StatusOr<std::unique_ptr<PlanningSetup>> setup = MakeToolSetup(scenario, "");
 //   absl::StatusOr<std::unique_ptr<Planner>> planner = MakePlanner(req);
-//   PlannerResult r = (*planner)->Solve(setup->problem, req.Termination());
-//   nlohmann::json j = ResultJson(req, setup->scenario, r, check_status);
+//   PlannerResult r = (*planner)->Solve((*setup)->problem(), req.MakeTermination());
+//   nlohmann::json j = ResultJson(req, (*setup)->scenario(), r, check_status);
 //
 // result.json (kinoplan.result/1): scenario, planner, seed, samples, radius,
 // status, message, solved, cost, tree_size, solution {t, x, u} (the whole
@@ -16,7 +17,6 @@
 #ifndef KINOPLAN_TOOLS_PLAN_LIB_H_
 #define KINOPLAN_TOOLS_PLAN_LIB_H_
 
-#include <cstdint>
 #include <limits>
 #include <memory>
 #include <string>
@@ -27,27 +27,32 @@
 #include "absl/status/statusor.h"
 #include "collision/scenario.h"
 #include "planning/planner.h"
+#include "planning/planner_registry.h"
+#include "planning/setup.h"
 
 namespace kinoplan {
 
+// The planning flags of the tools: a planner name of the registry
+// (planning/planner_registry.h), its config and the time limit.
 struct PlanRequest {
-  std::string planner = "fmt_pff";  // fmt_pff | fmt | kino_rrt_star
-  int samples = 1000;               // FMT*: n; Kino-RRT*: iterations; >= 1
-  uint64_t seed = 1;
-  double radius = 0.0;              // 0: the default rule
+  std::string planner = "fmt_pff";  // PlannerNames()
+  PlannerConfig config;             // samples, seed, radius, ... (the flags)
   double time_limit_s = std::numeric_limits<double>::infinity();
-  double steer_tolerance = 0.3;
-  double max_radius = std::numeric_limits<double>::infinity();
-  // Time step of the planners' densified collision polyline (0 = the edges'
-  // own samples only; for measuring what densification buys).
-  double collision_resolution_s = 0.01;
 
+  // InvalidArgument naming the flag (--planner, --samples, ...).
   absl::Status Validate() const;
   Termination MakeTermination() const;
 };
 
-// InvalidArgument for an unknown planner name or bad options.
+// Validate(), then the registry's planner; InvalidArgument for an unknown
+// planner name or bad options.
 absl::StatusOr<std::unique_ptr<Planner>> MakePlanner(const PlanRequest& request);
+
+// The setup of `scenario` for a tool: `model_dir_flag` resolved with
+// ResolveUserPath; empty = the shipped models (//models:car,
+// FindShippedCarModels) when the scenario's system needs models.
+absl::StatusOr<std::unique_ptr<PlanningSetup>> MakeToolSetup(const Scenario& scenario,
+                                                             const std::string& model_dir_flag);
 
 nlohmann::json TrajectoryJson(const Trajectory& traj);
 nlohmann::json ResultJson(const PlanRequest& request, const Scenario& scenario,

@@ -13,16 +13,17 @@
 #include "absl/flags/usage.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "absl/strings/str_join.h"
 #include "base/atomic_file.h"
 #include "collision/scenario.h"
+#include "planning/planner_registry.h"
 #include "planning/solution_check.h"
 #include "tools/flag_check.h"
 #include "tools/plan_lib.h"
-#include "tools/problem_factory.h"
 #include "tools/svg.h"
 
 ABSL_FLAG(std::string, scenario, "", "scenario file (kinoplan.scenario/1)");
-ABSL_FLAG(std::string, planner, "", "fmt_pff | fmt | kino_rrt_star");
+ABSL_FLAG(std::string, planner, "", absl::StrJoin(kinoplan::PlannerNames(), " | "));
 ABSL_FLAG(int, samples, 1000, "FMT*: number of samples; Kino-RRT*: iterations");
 ABSL_FLAG(uint64_t, seed, 1, "seed of the planner's random generator");
 ABSL_FLAG(double, radius, 0.0, "connection radius; 0 = the FMT* rule (planning/connection_radius.h)");
@@ -48,8 +49,8 @@ int Bad(const std::string& message) {
 
 int PlanMain(int argc, char** argv, const std::string& fixed_planner) {
   absl::SetProgramUsageMessage(
-      "plan --scenario=FILE --planner=fmt_pff|fmt|kino_rrt_star --samples=N --seed=S "
-      "[--radius=R] [--time_limit=S] --out=DIR");
+      absl::StrCat("plan --scenario=FILE --planner=", absl::StrJoin(PlannerNames(), "|"),
+                   " --samples=N --seed=S [--radius=R] [--time_limit=S] --out=DIR"));
   CheckFlagsOrExit2(argc, argv);
   const std::vector<char*> positional = absl::ParseCommandLine(argc, argv);
   if (positional.size() > 1) return Bad(absl::StrCat("unexpected argument ", positional[1]));
@@ -63,14 +64,16 @@ int PlanMain(int argc, char** argv, const std::string& fixed_planner) {
     }
     req.planner = fixed_planner;
   }
-  if (req.planner.empty()) return Bad("--planner is required (fmt_pff, fmt or kino_rrt_star)");
-  req.samples = absl::GetFlag(FLAGS_samples);
-  req.seed = absl::GetFlag(FLAGS_seed);
-  req.radius = absl::GetFlag(FLAGS_radius);
-  req.max_radius = absl::GetFlag(FLAGS_max_radius);
+  if (req.planner.empty()) {
+    return Bad(absl::StrCat("--planner is required (", PlannerNameList(), ")"));
+  }
+  req.config.samples = absl::GetFlag(FLAGS_samples);
+  req.config.seed = absl::GetFlag(FLAGS_seed);
+  req.config.radius = absl::GetFlag(FLAGS_radius);
+  req.config.max_radius = absl::GetFlag(FLAGS_max_radius);
   req.time_limit_s = absl::GetFlag(FLAGS_time_limit);
-  req.steer_tolerance = absl::GetFlag(FLAGS_steer_tolerance);
-  req.collision_resolution_s = absl::GetFlag(FLAGS_collision_resolution);
+  req.config.steer_tolerance = absl::GetFlag(FLAGS_steer_tolerance);
+  req.config.collision_resolution_s = absl::GetFlag(FLAGS_collision_resolution);
   if (absl::Status s = req.Validate(); !s.ok()) return Bad(std::string(s.message()));
   const std::string scenario_path = ResolveUserPath(absl::GetFlag(FLAGS_scenario));
   const std::string out = ResolveUserPath(absl::GetFlag(FLAGS_out));
@@ -79,21 +82,20 @@ int PlanMain(int argc, char** argv, const std::string& fixed_planner) {
 
   absl::StatusOr<Scenario> scenario = LoadScenario(scenario_path);
   if (!scenario.ok()) return Bad(std::string(scenario.status().message()));
-  ProblemFactoryOptions fo;
-  fo.model_dir = ResolveUserPath(absl::GetFlag(FLAGS_model_dir));
-  absl::StatusOr<std::unique_ptr<PlanningSetup>> setup = MakePlanningSetup(*scenario, fo);
+  absl::StatusOr<std::unique_ptr<PlanningSetup>> setup =
+      MakeToolSetup(*scenario, absl::GetFlag(FLAGS_model_dir));
   if (!setup.ok()) return Bad(std::string(setup.status().message()));
   absl::StatusOr<std::unique_ptr<Planner>> planner = MakePlanner(req);
   if (!planner.ok()) return Bad(std::string(planner.status().message()));
 
-  const PlannerResult result = (*planner)->Solve((*setup)->problem, req.MakeTermination());
+  const PlannerResult result = (*planner)->Solve((*setup)->problem(), req.MakeTermination());
   if (result.status == PlannerStatus::kInvalidInput) {
     return Bad(absl::StrCat(scenario_path, ": ", result.message));
   }
   absl::Status check = absl::OkStatus();
   if (result.solved()) {
-    check = CheckSolution((*setup)->problem, *(*setup)->exact_checker, result.solution,
-                          result.cost);
+    check =
+        CheckSolution((*setup)->problem(), (*setup)->exact_checker(), result.solution, result.cost);
   }
 
   std::error_code ec;
@@ -103,11 +105,12 @@ int PlanMain(int argc, char** argv, const std::string& fixed_planner) {
   if (absl::Status s = WriteFileAtomically(out + "/result.json", j.dump(1) + "\n"); !s.ok()) {
     return Bad(std::string(s.message()));
   }
-  const std::string title = absl::StrFormat(
-      "%s  %s  n=%d seed=%d  %s  cost %.4g  %.3g s", scenario->name, req.planner, req.samples,
-      req.seed, PlannerStatusName(result.status), result.cost, result.stats.total_s);
+  const std::string title =
+      absl::StrFormat("%s  %s  n=%d seed=%d  %s  cost %.4g  %.3g s", scenario->name, req.planner,
+                      req.config.samples, req.config.seed, PlannerStatusName(result.status),
+                      result.cost, result.stats.total_s);
   if (absl::Status s = WriteFileAtomically(out + "/plan.svg",
-                                           PlanSvg(*scenario, *(*setup)->system, result, title));
+                                           PlanSvg(*scenario, (*setup)->system(), result, title));
       !s.ok()) {
     return Bad(std::string(s.message()));
   }

@@ -1,9 +1,10 @@
 // The main() of //tools:plan and of the thin //tools:fmt_pff, //tools:fmt_star
 // and //tools:kino_rrt_star (the same flags; those fix --planner).
 //
-//   plan --scenario=FILE --planner=fmt_pff|fmt|kino_rrt_star --samples=N --seed=S
+//   plan --scenario=FILE --planner=NAME --samples=N --seed=S
 //        [--radius=R] [--time_limit=S] [--model_dir=DIR] --out=DIR
 //
+// NAME: a planner of planning/planner_registry.h (fmt_pff, ...).
 // Writes DIR/result.json (tools/plan_lib.h) and DIR/plan.svg atomically and
 // prints one summary line. Every solution goes through the independent
 // CheckSolution; a failed check is a bug and exits 1.

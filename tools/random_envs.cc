@@ -9,10 +9,11 @@
 // Environment i is GenerateRandomScenario(options, seed, i) and is planned
 // with its own planner seed PlannerSeed(seed, i) = seed * 100000 + i (mod
 // 2^64; written to envs.csv), so the environments do not share one sample
-// set and environment i of a run is the same in a run with any --count. The parts are set up exactly as //tools:plan does
-// (tools/problem_factory.h, tools/plan_lib.h); every solution goes through
-// the independent CheckSolution, and one that fails it counts as a failure,
-// is reported on stderr as a BUG and makes the exit code 1.
+// set and environment i of a run is the same in a run with any --count.
+// The parts are set up exactly as //tools:plan does (planning/setup.h,
+// tools/plan_lib.h); every solution goes through the independent
+// CheckSolution, and one that fails it counts as a failure, is reported on
+// stderr as a BUG and makes the exit code 1.
 //
 // Writes (atomically) into DIR:
 //   envs.csv          index,name,status,solved,check_ok,cost,time_s,tree_size,
@@ -51,13 +52,14 @@
 #include "absl/flags/usage.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "absl/strings/str_join.h"
 #include "base/atomic_file.h"
 #include "collision/random_scenario.h"
 #include "collision/scenario.h"
+#include "planning/planner_registry.h"
 #include "planning/solution_check.h"
 #include "tools/flag_check.h"
 #include "tools/plan_lib.h"
-#include "tools/problem_factory.h"
 #include "tools/svg.h"
 
 namespace {
@@ -68,7 +70,7 @@ ABSL_FLAG(std::string, system, kDefaults.system, "kinematic_car | double_integra
 ABSL_FLAG(int, count, 50, "number of environments (indices 0 .. count-1)");
 ABSL_FLAG(uint64_t, seed, 1,
           "seed of the environments; environment i is planned with seed * 100000 + i");
-ABSL_FLAG(std::string, planner, "fmt_pff", "fmt_pff | fmt | kino_rrt_star");
+ABSL_FLAG(std::string, planner, "fmt_pff", absl::StrJoin(kinoplan::PlannerNames(), " | "));
 ABSL_FLAG(int, samples, 1000, "FMT*: number of samples; Kino-RRT*: iterations");
 ABSL_FLAG(double, time_limit, std::numeric_limits<double>::infinity(),
           "wall-clock budget per environment, seconds");
@@ -237,11 +239,11 @@ int Run(int argc, char** argv) {
 
   PlanRequest req;
   req.planner = absl::GetFlag(FLAGS_planner);
-  req.samples = absl::GetFlag(FLAGS_samples);
-  req.seed = absl::GetFlag(FLAGS_seed);
+  req.config.samples = absl::GetFlag(FLAGS_samples);
+  req.config.seed = absl::GetFlag(FLAGS_seed);
   req.time_limit_s = absl::GetFlag(FLAGS_time_limit);
   if (absl::Status s = req.Validate(); !s.ok()) return Bad(std::string(s.message()));
-  const uint64_t seed = req.seed;
+  const uint64_t seed = req.config.seed;
   const int count = absl::GetFlag(FLAGS_count);
   if (count < 1 || count > 100000) {
     return Bad(absl::StrCat("--count: must be in [1, 100000], got ", count));
@@ -250,9 +252,7 @@ int Run(int argc, char** argv) {
   if (grid < 1 || grid > 10) return Bad(absl::StrCat("--grid: must be in [1, 10], got ", grid));
   const std::string out = ResolveUserPath(absl::GetFlag(FLAGS_out));
   if (out.empty()) return Bad("--out is required");
-  ProblemFactoryOptions factory;
-  factory.model_dir = ResolveUserPath(absl::GetFlag(FLAGS_model_dir));
-  if (absl::Status s = factory.Validate(); !s.ok()) return Bad(std::string(s.message()));
+  const std::string model_dir = absl::GetFlag(FLAGS_model_dir);
 
   std::error_code ec;
   std::filesystem::create_directories(out + "/scenarios", ec);
@@ -274,13 +274,13 @@ int Run(int argc, char** argv) {
     const std::string file = absl::StrFormat("scenarios/env_%03d.json", i);
     if (!write(file, ScenarioToJson(*scenario))) return 2;
     scenario->path = out + "/" + file;
-    absl::StatusOr<std::unique_ptr<PlanningSetup>> setup = MakePlanningSetup(*scenario, factory);
+    absl::StatusOr<std::unique_ptr<PlanningSetup>> setup = MakeToolSetup(*scenario, model_dir);
     if (!setup.ok()) return Bad(std::string(setup.status().message()));
-    req.seed = PlannerSeed(seed, i);
+    req.config.seed = PlannerSeed(seed, i);
     absl::StatusOr<std::unique_ptr<Planner>> planner = MakePlanner(req);
     if (!planner.ok()) return Bad(std::string(planner.status().message()));
 
-    const PlannerResult result = (*planner)->Solve((*setup)->problem, req.MakeTermination());
+    const PlannerResult result = (*planner)->Solve((*setup)->problem(), req.MakeTermination());
     if (result.status == PlannerStatus::kInvalidInput) {
       return Bad(absl::StrCat(scenario->path, ": ", result.message));
     }
@@ -292,11 +292,11 @@ int Run(int argc, char** argv) {
     r.planner_message = result.message;
     r.time_s = result.stats.total_s;
     r.tree_size = result.tree.size();
-    r.planner_seed = req.seed;
+    r.planner_seed = req.config.seed;
     if (r.solved) {
       r.cost = result.cost;
-      const absl::Status check =
-          CheckSolution((*setup)->problem, *(*setup)->exact_checker, result.solution, result.cost);
+      const absl::Status check = CheckSolution((*setup)->problem(), (*setup)->exact_checker(),
+                                               result.solution, result.cost);
       r.check_ok = check.ok();
       if (!check.ok()) {
         ++check_failures;
@@ -312,8 +312,8 @@ int Run(int argc, char** argv) {
                                      r.check_ok ? "" : " CHECK FAILED")
                    : absl::StrFormat("env %d: %s, %.2f s", i, r.status, r.time_s);
       const double spacing = 0.01 * (scenario->workspace_max - scenario->workspace_min).maxCoeff();
-      cells.push_back(PlanSvg(*scenario, *(*setup)->system,
-                              ForPicture(*(*setup)->system, result, spacing), ""));
+      cells.push_back(PlanSvg(*scenario, (*setup)->system(),
+                              ForPicture((*setup)->system(), result, spacing), ""));
       captions.push_back(title);
     }
     if (!write("envs.csv", Csv(results))) return 2;
@@ -338,18 +338,18 @@ int Run(int argc, char** argv) {
       costs.push_back(r.cost);
       continue;
     }
-    failures.push_back({{"index", r.index},
-                        {"scenario", absl::StrFormat("scenarios/env_%03d.json", r.index)},
-                        {"status", r.status},
-                        {"planner_seed", r.planner_seed},
-                        {"rerun", absl::StrFormat("bazel run -c opt //tools:plan -- "
-                                                  "--scenario=%s/scenarios/env_%03d.json "
-                                                  "--planner=%s --samples=%d --seed=%d "
-                                                  "--out=/tmp/env_%03d",
-                                                  out, r.index, req.planner, req.samples,
-                                                  r.planner_seed, r.index)},
-                        {"reason", r.solved ? "solution check: " + r.check_message
-                                            : r.planner_message}});
+    failures.push_back(
+        {{"index", r.index},
+         {"scenario", absl::StrFormat("scenarios/env_%03d.json", r.index)},
+         {"status", r.status},
+         {"planner_seed", r.planner_seed},
+         {"rerun",
+          absl::StrFormat("bazel run -c opt //tools:plan -- "
+                          "--scenario=%s/scenarios/env_%03d.json "
+                          "--planner=%s --samples=%d --seed=%d "
+                          "--out=/tmp/env_%03d",
+                          out, r.index, req.planner, req.config.samples, r.planner_seed, r.index)},
+         {"reason", r.solved ? "solution check: " + r.check_message : r.planner_message}});
   }
   const int successes = static_cast<int>(costs.size());
   nlohmann::json line;
@@ -363,7 +363,7 @@ int Run(int argc, char** argv) {
   line["median_tree_size"] = NumberOrNull(Quantile(trees, 0.5));
   line["system"] = env.system;
   line["planner"] = req.planner;
-  line["samples"] = req.samples;
+  line["samples"] = req.config.samples;
   line["seed"] = seed;
   line["out"] = out;
 
@@ -393,11 +393,11 @@ int Run(int argc, char** argv) {
   summary["rerun"] = absl::StrFormat(
       "bazel run -c opt //tools:plan -- --scenario=%s/scenarios/env_NNN.json --planner=%s "
       "--samples=%d --seed=<planner_seed of envs.csv> --out=/tmp/env_NNN",
-      out, req.planner, req.samples);
+      out, req.planner, req.config.samples);
   if (!write("summary.json", summary.dump(2) + "\n")) return 2;
-  const std::string title = absl::StrFormat(
-      "%s, %s n=%d: %d/%d random environments solved (seed %d)", env.system, req.planner,
-      req.samples, successes, count, seed);
+  const std::string title =
+      absl::StrFormat("%s, %s n=%d: %d/%d random environments solved (seed %d)", env.system,
+                      req.planner, req.config.samples, successes, count, seed);
   if (!write("random_envs.svg", GridSvg(cells, captions, grid, title))) return 2;
 
   std::printf("%s\n", line.dump().c_str());

@@ -1,0 +1,108 @@
+#include "planning/planner_registry.h"
+
+#include <utility>
+
+#include "absl/strings/str_cat.h"
+#include "planning/fmt_star.h"
+#include "planning/kino_rrt_star.h"
+
+namespace kinoplan {
+namespace {
+
+template <typename P, typename Options>
+absl::StatusOr<std::unique_ptr<Planner>> Validated(const Options& o) {
+  if (absl::Status s = o.Validate(); !s.ok()) return s;
+  return std::unique_ptr<Planner>(new P(o));
+}
+
+// The fields every planner's options share by name.
+template <typename Options>
+Options WithConfig(Options o, const PlannerConfig& c) {
+  o.seed = c.seed;
+  o.radius = c.radius;
+  o.steer_tolerance = c.steer_tolerance;
+  o.max_radius = c.max_radius;
+  o.collision_resolution_s = c.collision_resolution_s;
+  return o;
+}
+
+absl::StatusOr<std::unique_ptr<Planner>> MakeFmt(FmtStarOptions o, const PlannerConfig& c) {
+  o = WithConfig(o, c);
+  o.num_samples = c.samples;
+  return Validated<FmtStar>(o);
+}
+
+absl::StatusOr<std::unique_ptr<Planner>> MakeFmtPff(const PlannerConfig& c) {
+  return MakeFmt(FmtStarOptions::Pff(), c);
+}
+
+absl::StatusOr<std::unique_ptr<Planner>> MakeFmtFull(const PlannerConfig& c) {
+  return MakeFmt(FmtStarOptions::Full(), c);
+}
+
+absl::StatusOr<std::unique_ptr<Planner>> MakeKinoRrtStar(const PlannerConfig& c) {
+  KinoRrtStarOptions o = WithConfig(KinoRrtStarOptions{}, c);
+  o.max_iterations = c.samples;
+  return Validated<KinoRrtStar>(o);
+}
+
+}  // namespace
+
+const std::vector<PlannerEntry>& PlannerEntries() {
+  static const std::vector<PlannerEntry>* const entries = new std::vector<PlannerEntry>{
+      {"fmt_pff", "FMT*PFF: samples positions, connects with the PFF steering (the paper)", false,
+       &MakeFmtPff},
+      {"fmt", "kinodynamic FMT*: samples full states, connects with the full TPBVP", false,
+       &MakeFmtFull},
+      {"kino_rrt_star", "Kino-RRT*: PFF extension, full-TPBVP rewiring; anytime", true,
+       &MakeKinoRrtStar},
+  };
+  return *entries;
+}
+
+std::vector<std::string> PlannerNames() {
+  std::vector<std::string> names;
+  for (const PlannerEntry& e : PlannerEntries()) names.push_back(e.name);
+  return names;
+}
+
+std::string PlannerNameList() {
+  const std::vector<std::string> names = PlannerNames();
+  std::string list;
+  for (size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) list += i + 1 == names.size() ? " or " : ", ";
+    list += names[i];
+  }
+  return list;
+}
+
+const PlannerEntry* FindPlanner(absl::string_view name) {
+  for (const PlannerEntry& e : PlannerEntries()) {
+    if (name == e.name) return &e;
+  }
+  return nullptr;
+}
+
+absl::Status CheckPlannerName(absl::string_view name) {
+  if (FindPlanner(name) != nullptr) return absl::OkStatus();
+  return absl::InvalidArgumentError(
+      absl::StrCat("unknown planner \"", name, "\" (", PlannerNameList(), ")"));
+}
+
+absl::StatusOr<std::unique_ptr<Planner>> MakePlanner(absl::string_view name,
+                                                     const PlannerConfig& config) {
+  if (absl::Status s = CheckPlannerName(name); !s.ok()) return s;
+  return FindPlanner(name)->make(config);
+}
+
+std::vector<std::string> ApplicablePlanners(const PlanningProblem& problem,
+                                            const PlannerConfig& config) {
+  std::vector<std::string> names;
+  for (const PlannerEntry& e : PlannerEntries()) {
+    absl::StatusOr<std::unique_ptr<Planner>> p = e.make(config);
+    if (p.ok() && (*p)->CheckApplicable(problem).ok()) names.push_back(e.name);
+  }
+  return names;
+}
+
+}  // namespace kinoplan

@@ -1,0 +1,81 @@
+// The planners by name: the ONE place planner names live. Tools (flags,
+// help, errors), tests, Python and the OMPL bridge build planners here.
+//
+//   PlannerConfig c;  c.samples = 1000;  c.seed = 1;
+//   absl::StatusOr<std::unique_ptr<Planner>> p = MakePlanner("fmt_pff", c);
+//   if (!p.ok()) { std::cerr << p.status().message(); return 2; }  // unknown name, bad option
+//   PlannerResult r = (*p)->Solve(setup->problem(), Termination{});
+//   for (const std::string& name : ApplicablePlanners(setup->problem())) { ... }
+//
+// Each entry (planning/planner_registry.cc, kPlanners) has the name (equal
+// to the planner's Planner::name()), a one-line description, whether the
+// planner is anytime, and a factory from the generic PlannerConfig to the
+// planner's own options. Adding a planner is adding an entry. The config is
+// validated by the planner's options (their Validate(), e.g.
+// "fmt_star.num_samples: must be >= 1"), not a second time here.
+#ifndef KINOPLAN_PLANNING_PLANNER_REGISTRY_H_
+#define KINOPLAN_PLANNING_PLANNER_REGISTRY_H_
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "absl/status/status.h"
+#include "absl/status/statusor.h"
+#include "absl/strings/string_view.h"
+#include "planning/planner.h"
+#include "planning/problem.h"
+
+namespace kinoplan {
+
+// What every planner takes, whatever its own options call it (defaults are
+// the planners' defaults).
+struct PlannerConfig {
+  int samples = 1000;   // FMT* family: n samples; Kino-RRT*: iterations
+  uint64_t seed = 1;    // of the run's random generator
+  double radius = 0.0;  // connection radius; 0 = the planner's default rule
+  // Inexact (e.g. learned) edges must end this close to their target.
+  double steer_tolerance = 0.3;
+  double max_radius = std::numeric_limits<double>::infinity();  // cap on the radius
+  // Time step of the densified collision polyline (planning/edge_checker.h).
+  double collision_resolution_s = 0.01;
+};
+
+struct PlannerEntry {
+  const char* name;         // Planner::name() of what `make` returns
+  const char* description;  // one line, for help texts
+  // Anytime: `samples` are iterations and every improvement is logged
+  // (PlannerResult::anytime), so one long run gives the cost-vs-time curve;
+  // otherwise one run per sample count does.
+  bool anytime;
+  // The planner's options from the config, validated by them.
+  absl::StatusOr<std::unique_ptr<Planner>> (*make)(const PlannerConfig& config);
+};
+
+// Every planner, in registry order (the order of help texts and lists).
+const std::vector<PlannerEntry>& PlannerEntries();
+std::vector<std::string> PlannerNames();
+// "fmt_pff, fmt or kino_rrt_star": the names as a sentence, for messages.
+std::string PlannerNameList();
+// nullptr for an unknown name.
+const PlannerEntry* FindPlanner(absl::string_view name);
+// OK for a known name, else InvalidArgument
+// `unknown planner "X" (fmt_pff, fmt or kino_rrt_star)`.
+absl::Status CheckPlannerName(absl::string_view name);
+
+// CheckPlannerName's InvalidArgument for an unknown name; the options'
+// InvalidArgument for a bad config.
+absl::StatusOr<std::unique_ptr<Planner>> MakePlanner(absl::string_view name,
+                                                     const PlannerConfig& config);
+
+// The planners (in registry order) whose CheckApplicable(problem) is OK with
+// `config`: e.g. only those that need no full-state TPBVP for a PFF-only
+// steering. Empty when the problem itself is invalid.
+std::vector<std::string> ApplicablePlanners(const PlanningProblem& problem,
+                                            const PlannerConfig& config = {});
+
+}  // namespace kinoplan
+
+#endif  // KINOPLAN_PLANNING_PLANNER_REGISTRY_H_

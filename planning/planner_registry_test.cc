@@ -1,0 +1,152 @@
+// The planner registry: every entry makes the planner it names with the
+// config mapped onto that planner's options; unknown names and bad configs
+// are InvalidArgument with messages generated from the list; applicability
+// follows Planner::CheckApplicable.
+#include "planning/planner_registry.h"
+
+#include <algorithm>
+#include <set>
+#include <string>
+
+#include "gtest/gtest.h"
+#include "planning/fmt_star.h"
+#include "planning/kino_rrt_star.h"
+#include "planning/setup.h"
+
+namespace kinoplan {
+namespace {
+
+PlannerConfig Config() {
+  PlannerConfig c;
+  c.samples = 321;
+  c.seed = 99;
+  c.radius = 2.5;
+  c.steer_tolerance = 0.2;
+  c.max_radius = 7;
+  c.collision_resolution_s = 0.02;
+  return c;
+}
+
+TEST(PlannerRegistryTest, NamesAreUniqueAndEachEntryMakesThePlannerItNames) {
+  std::set<std::string> seen;
+  for (const PlannerEntry& e : PlannerEntries()) {
+    EXPECT_TRUE(seen.insert(e.name).second) << e.name;
+    EXPECT_NE(std::string(e.description), "") << e.name;
+    absl::StatusOr<std::unique_ptr<Planner>> p = MakePlanner(e.name, Config());
+    ASSERT_TRUE(p.ok()) << p.status();
+    EXPECT_EQ((*p)->name(), e.name);
+    EXPECT_EQ(FindPlanner(e.name), &e);
+  }
+  EXPECT_EQ(PlannerNames().size(), PlannerEntries().size());
+  EXPECT_EQ(FindPlanner("astar"), nullptr);
+}
+
+TEST(PlannerRegistryTest, TheConfigReachesThePlannersOptions) {
+  const PlannerConfig c = Config();
+  int checked = 0;
+  for (const std::string& name : PlannerNames()) {
+    std::unique_ptr<Planner> p = MakePlanner(name, c).value();
+    if (const auto* fmt = dynamic_cast<const FmtStar*>(p.get())) {
+      const FmtStarOptions& o = fmt->options();
+      EXPECT_EQ(o.num_samples, c.samples);
+      EXPECT_EQ(o.seed, c.seed);
+      EXPECT_EQ(o.radius, c.radius);
+      EXPECT_EQ(o.steer_tolerance, c.steer_tolerance);
+      EXPECT_EQ(o.max_radius, c.max_radius);
+      EXPECT_EQ(o.collision_resolution_s, c.collision_resolution_s);
+      EXPECT_EQ(o.radius_eta, FmtStarOptions{}.radius_eta);  // the rest: defaults
+      EXPECT_EQ(o.sample_space == FmtStarOptions::SampleSpace::kPartial, name == "fmt_pff");
+      ++checked;
+    } else if (const auto* rrt = dynamic_cast<const KinoRrtStar*>(p.get())) {
+      const KinoRrtStarOptions& o = rrt->options();
+      EXPECT_EQ(o.max_iterations, c.samples);
+      EXPECT_EQ(o.seed, c.seed);
+      EXPECT_EQ(o.radius, c.radius);
+      EXPECT_EQ(o.steer_tolerance, c.steer_tolerance);
+      EXPECT_EQ(o.max_radius, c.max_radius);
+      EXPECT_EQ(o.collision_resolution_s, c.collision_resolution_s);
+      EXPECT_EQ(o.max_parent_attempts, KinoRrtStarOptions{}.max_parent_attempts);
+      EXPECT_TRUE(FindPlanner(name)->anytime);
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 3);
+}
+
+TEST(PlannerRegistryTest, UnknownNameListsTheNames) {
+  absl::StatusOr<std::unique_ptr<Planner>> p = MakePlanner("rrt", {});
+  ASSERT_FALSE(p.ok());
+  EXPECT_EQ(p.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(p.status().message(), "unknown planner \"rrt\" (" + PlannerNameList() + ")");
+  // The sentence form of the list: "a, b or c".
+  const std::vector<std::string> names = PlannerNames();
+  ASSERT_GE(names.size(), 2u);
+  std::string expected;
+  for (size_t i = 0; i + 1 < names.size(); ++i) expected += (i ? ", " : "") + names[i];
+  expected += " or " + names.back();
+  EXPECT_EQ(PlannerNameList(), expected);
+}
+
+TEST(PlannerRegistryTest, BadConfigIsInvalidArgumentFromThePlannersOptions) {
+  PlannerConfig c;
+  c.samples = 0;
+  for (const std::string& name : PlannerNames()) {
+    absl::StatusOr<std::unique_ptr<Planner>> p = MakePlanner(name, c);
+    ASSERT_FALSE(p.ok()) << name;
+    EXPECT_EQ(p.status().code(), absl::StatusCode::kInvalidArgument);
+  }
+  c = PlannerConfig{};
+  c.steer_tolerance = -1;
+  const absl::StatusOr<std::unique_ptr<Planner>> p = MakePlanner("fmt_pff", c);
+  ASSERT_FALSE(p.ok());
+  EXPECT_NE(p.status().message().find("steer_tolerance"), std::string::npos) << p.status();
+}
+
+// PFF only, like the learned car steering: no full-state TPBVP.
+class PffOnly final : public Steering {
+ public:
+  explicit PffOnly(Steering* exact) : exact_(exact) {}
+  const System& system() const override { return exact_->system(); }
+  const RunningCost& running_cost() const override { return exact_->running_cost(); }
+  bool partial_is_exact() const override { return true; }
+  bool supports_full() const override { return false; }
+
+ private:
+  double DoSegCostPartial(const StateVector& from, const Eigen::Vector2d& to,
+                          double* duration) override {
+    return exact_->SegCostPartial(from, to, duration);
+  }
+  bool DoSteerPartial(const StateVector& from, const Eigen::Vector2d& to, Edge* edge) override {
+    return exact_->SteerPartial(from, to, edge);
+  }
+  Steering* exact_;
+};
+
+TEST(PlannerRegistryTest, ApplicablePlannersFollowCheckApplicable) {
+  std::unique_ptr<PlanningSetup> s = LoadPlanningSetup("data/scenarios/di_forest.json", {}).value();
+  EXPECT_EQ(ApplicablePlanners(s->problem()), PlannerNames());  // the DI has every steering
+  PffOnly pff(&s->steering());
+  PlanningProblem problem = s->problem();
+  problem.steering = &pff;
+  const std::vector<std::string> applicable = ApplicablePlanners(problem);
+  for (const std::string& name : PlannerNames()) {
+    const bool ok = MakePlanner(name, {}).value()->CheckApplicable(problem).ok();
+    EXPECT_EQ(ok, std::find(applicable.begin(), applicable.end(), name) != applicable.end())
+        << name;
+  }
+  const auto has = [&](const char* n) {
+    return std::find(applicable.begin(), applicable.end(), n) != applicable.end();
+  };
+  EXPECT_TRUE(has("fmt_pff"));
+  EXPECT_FALSE(has("fmt"));            // full-state samples: SteerFull
+  EXPECT_FALSE(has("kino_rrt_star"));  // rewiring: SteerFull
+  problem.start[0] = 4;                // inside a disc: nothing applies
+  problem.start[1] = 4;
+  EXPECT_TRUE(ApplicablePlanners(problem).empty());
+  PlannerConfig bad;
+  bad.samples = 0;
+  EXPECT_TRUE(ApplicablePlanners(s->problem(), bad).empty());
+}
+
+}  // namespace
+}  // namespace kinoplan
