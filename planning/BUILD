@@ -189,6 +189,7 @@ cc_test(
         ":fmt_star",
         ":kino_rrt_star",
         ":planner_registry",
+        ":planner_testing",
         ":setup",
         ":solution_check",
         "//third_party:gtest_main",
@@ -346,13 +347,22 @@ cc_test(
     name = "planner_registry_test",
     size = "small",
     srcs = ["planner_registry_test.cc"],
-    data = ["//data:scenarios"],
     deps = [
         ":fmt_star",
         ":kino_rrt_star",
         ":planner_registry",
-        ":setup",
         "//third_party:gtest_main",
+    ],
+)
+
+cc_library(
+    name = "planner_testing",
+    testonly = True,
+    srcs = ["planner_testing.cc"],
+    hdrs = ["planner_testing.h"],
+    deps = [
+        ":planner",
+        "//third_party:gtest",
     ],
 )
 
@@ -367,6 +377,7 @@ cc_test(
     ],
     deps = [
         ":planner_registry",
+        ":planner_testing",
         ":setup",
         ":solution_check",
         "//learning:car_model",

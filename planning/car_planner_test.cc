@@ -11,6 +11,7 @@
 #include "gtest/gtest.h"
 #include "learning/car_model.h"
 #include "planning/planner_registry.h"
+#include "planning/planner_testing.h"
 #include "planning/setup.h"
 #include "planning/solution_check.h"
 
@@ -50,15 +51,7 @@ TEST(CarPlannerTest, SameSeedSamePlan) {
   const std::unique_ptr<PlanningSetup> s = CarForest();
   const PlannerResult a = Plan(*s, 300, 5);
   const PlannerResult b = Plan(*s, 300, 5);
-  EXPECT_EQ(a.status, b.status);
-  EXPECT_EQ(a.cost, b.cost);  // bit-identical
-  ASSERT_EQ(a.tree.size(), b.tree.size());
-  for (int i = 0; i < a.tree.size(); ++i) {
-    EXPECT_EQ(a.tree.node(i).state, b.tree.node(i).state);
-    EXPECT_EQ(a.tree.node(i).parent, b.tree.node(i).parent);
-  }
-  EXPECT_EQ(a.solution.t, b.solution.t);
-  EXPECT_EQ(a.solution.x, b.solution.x);
+  ExpectSamePlan(a, b);
   const PlannerResult c = Plan(*s, 300, 6);
   EXPECT_NE(a.samples.front(), c.samples.front()) << "the seed must matter";
 }

@@ -1,17 +1,16 @@
 // The planner registry: every entry makes the planner it names with the
 // config mapped onto that planner's options; unknown names and bad configs
-// are InvalidArgument with messages generated from the list; applicability
-// follows Planner::CheckApplicable.
+// are InvalidArgument with messages generated from the list
+// (ApplicablePlanners is tested in planner_test.cc, beside the steerings it
+// needs).
 #include "planning/planner_registry.h"
 
-#include <algorithm>
 #include <set>
 #include <string>
 
 #include "gtest/gtest.h"
 #include "planning/fmt_star.h"
 #include "planning/kino_rrt_star.h"
-#include "planning/setup.h"
 
 namespace kinoplan {
 namespace {
@@ -100,52 +99,6 @@ TEST(PlannerRegistryTest, BadConfigIsInvalidArgumentFromThePlannersOptions) {
   const absl::StatusOr<std::unique_ptr<Planner>> p = MakePlanner("fmt_pff", c);
   ASSERT_FALSE(p.ok());
   EXPECT_NE(p.status().message().find("steer_tolerance"), std::string::npos) << p.status();
-}
-
-// PFF only, like the learned car steering: no full-state TPBVP.
-class PffOnly final : public Steering {
- public:
-  explicit PffOnly(Steering* exact) : exact_(exact) {}
-  const System& system() const override { return exact_->system(); }
-  const RunningCost& running_cost() const override { return exact_->running_cost(); }
-  bool partial_is_exact() const override { return true; }
-  bool supports_full() const override { return false; }
-
- private:
-  double DoSegCostPartial(const StateVector& from, const Eigen::Vector2d& to,
-                          double* duration) override {
-    return exact_->SegCostPartial(from, to, duration);
-  }
-  bool DoSteerPartial(const StateVector& from, const Eigen::Vector2d& to, Edge* edge) override {
-    return exact_->SteerPartial(from, to, edge);
-  }
-  Steering* exact_;
-};
-
-TEST(PlannerRegistryTest, ApplicablePlannersFollowCheckApplicable) {
-  std::unique_ptr<PlanningSetup> s = LoadPlanningSetup("data/scenarios/di_forest.json", {}).value();
-  EXPECT_EQ(ApplicablePlanners(s->problem()), PlannerNames());  // the DI has every steering
-  PffOnly pff(&s->steering());
-  PlanningProblem problem = s->problem();
-  problem.steering = &pff;
-  const std::vector<std::string> applicable = ApplicablePlanners(problem);
-  for (const std::string& name : PlannerNames()) {
-    const bool ok = MakePlanner(name, {}).value()->CheckApplicable(problem).ok();
-    EXPECT_EQ(ok, std::find(applicable.begin(), applicable.end(), name) != applicable.end())
-        << name;
-  }
-  const auto has = [&](const char* n) {
-    return std::find(applicable.begin(), applicable.end(), n) != applicable.end();
-  };
-  EXPECT_TRUE(has("fmt_pff"));
-  EXPECT_FALSE(has("fmt"));            // full-state samples: SteerFull
-  EXPECT_FALSE(has("kino_rrt_star"));  // rewiring: SteerFull
-  problem.start[0] = 4;                // inside a disc: nothing applies
-  problem.start[1] = 4;
-  EXPECT_TRUE(ApplicablePlanners(problem).empty());
-  PlannerConfig bad;
-  bad.samples = 0;
-  EXPECT_TRUE(ApplicablePlanners(s->problem(), bad).empty());
 }
 
 }  // namespace

@@ -5,15 +5,18 @@
 // quickly; a full goal state is reached exactly; a steering without the full
 // TPBVP is refused where it is needed and works with FMT*PFF (with inexact
 // steering) where it is not.
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <string>
 #include <tuple>
+#include <vector>
 
 #include "gtest/gtest.h"
 #include "planning/fmt_star.h"
 #include "planning/kino_rrt_star.h"
 #include "planning/planner_registry.h"
+#include "planning/planner_testing.h"
 #include "planning/setup.h"
 #include "planning/solution_check.h"
 
@@ -73,14 +76,7 @@ TEST_P(PlannerContractTest, SameSeedSameResult) {
   auto p = LoadPlanningSetup("data/scenarios/" + scenario + ".json", {}).value();
   const PlannerResult a = NewPlanner(planner_name, 300, seed)->Solve(p->problem(), Termination{});
   const PlannerResult b = NewPlanner(planner_name, 300, seed)->Solve(p->problem(), Termination{});
-  EXPECT_EQ(a.status, b.status);
-  EXPECT_EQ(a.cost, b.cost);  // bit-identical
-  ASSERT_EQ(a.tree.size(), b.tree.size());
-  for (int i = 0; i < a.tree.size(); ++i) {
-    EXPECT_EQ(a.tree.node(i).state, b.tree.node(i).state);
-    EXPECT_EQ(a.tree.node(i).parent, b.tree.node(i).parent);
-  }
-  EXPECT_EQ(a.solution.t, b.solution.t);
+  ExpectSamePlan(a, b);
   const PlannerResult c =
       NewPlanner(planner_name, 300, seed + 100)->Solve(p->problem(), Termination{});
   EXPECT_NE(a.samples.front(), c.samples.front()) << "the seed must matter";
@@ -198,6 +194,31 @@ TEST(PlannerCapabilities, PlannersNeedingTheFullTpbvpRefuseWithoutIt) {
   const PlannerResult r = FmtStar(FmtStarOptions::Pff()).Solve(problem, Termination{});
   EXPECT_EQ(r.status, PlannerStatus::kInvalidInput);
   EXPECT_NE(r.message.find("goal_state"), std::string::npos) << r.message;
+}
+
+// The registry's applicable list is what CheckApplicable accepts: every
+// planner for the DI's closed forms, none that needs SteerFull for a PFF-only
+// steering, none for an invalid problem or config.
+TEST(PlannerCapabilities, ApplicablePlannersAreThoseCheckApplicableAccepts) {
+  auto p = LoadPlanningSetup("data/scenarios/di_forest.json", {}).value();
+  EXPECT_EQ(ApplicablePlanners(p->problem()), PlannerNames());
+  InexactPffOnly inexact(&p->steering());
+  PlanningProblem problem = p->problem();
+  problem.steering = &inexact;
+  const std::vector<std::string> applicable = ApplicablePlanners(problem);
+  for (const std::string& name : PlannerNames()) {
+    const bool ok = MakePlanner(name, {}).value()->CheckApplicable(problem).ok();
+    EXPECT_EQ(ok, std::count(applicable.begin(), applicable.end(), name) == 1) << name;
+  }
+  EXPECT_EQ(std::count(applicable.begin(), applicable.end(), "fmt_pff"), 1);
+  EXPECT_EQ(std::count(applicable.begin(), applicable.end(), "fmt"), 0);
+  EXPECT_EQ(std::count(applicable.begin(), applicable.end(), "kino_rrt_star"), 0);
+  problem.start[0] = 4;  // inside the disc at (4, 4): nothing applies
+  problem.start[1] = 4;
+  EXPECT_TRUE(ApplicablePlanners(problem).empty());
+  PlannerConfig bad;
+  bad.samples = 0;
+  EXPECT_TRUE(ApplicablePlanners(p->problem(), bad).empty());
 }
 
 TEST(PlannerCapabilities, BadInputIsInvalidInputNotACrash) {
