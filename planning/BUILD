@@ -57,8 +57,14 @@ cc_library(
 
 cc_library(
     name = "connection_radius",
+    srcs = ["connection_radius.cc"],
     hdrs = ["connection_radius.h"],
-    deps = ["//base:check"],
+    deps = [
+        ":sampler",
+        "//base:check",
+        "//collision:collision_checker",
+        "//third_party:eigen",
+    ],
 )
 
 cc_library(
@@ -100,17 +106,51 @@ cc_library(
     ],
 )
 
+# --- the parts the planner loops are built from (connect step, parent
+# ranking, counted neighbour queries; the FMT* sample set).
+cc_library(
+    name = "connect",
+    srcs = ["connect.cc"],
+    hdrs = ["connect.h"],
+    deps = [
+        ":edge_checker",
+        ":neighbor_index",
+        ":planner",
+        ":problem",
+        ":tree",
+        "//base:check",
+        "//collision:collision_checker",
+        "//steering",
+        "//third_party:eigen",
+    ],
+)
+
+cc_library(
+    name = "sample_set",
+    srcs = ["sample_set.cc"],
+    hdrs = ["sample_set.h"],
+    deps = [
+        ":connect",
+        ":planner",
+        ":problem",
+        ":sampler",
+        "//base:check",
+        "//collision:collision_checker",
+        "//third_party:eigen",
+    ],
+)
+
 cc_library(
     name = "fmt_star",
     srcs = ["fmt_star.cc"],
     hdrs = ["fmt_star.h"],
     deps = [
+        ":connect",
         ":connection_radius",
-        ":edge_checker",
         ":goal_region",
-        ":neighbor_index",
         ":planner",
         ":problem",
+        ":sample_set",
         ":sampler",
         "//base:check",
         "//third_party:absl_status",
@@ -123,10 +163,9 @@ cc_library(
     srcs = ["kino_rrt_star.cc"],
     hdrs = ["kino_rrt_star.h"],
     deps = [
+        ":connect",
         ":connection_radius",
-        ":edge_checker",
         ":goal_region",
-        ":neighbor_index",
         ":planner",
         ":problem",
         ":sampler",

@@ -14,12 +14,27 @@
 // 2-D position), for FMT*PFF, kinodynamic FMT* and Kino-RRT* alike, so their
 // default uses d = 2 and mu = the free area of the workspace; the three then
 // share the radius for the same n, as the paper's comparisons do.
+//
+//   ConnectionRadiusRule rule(checker, /*fixed=*/0.0, /*eta=*/1.0, /*cap=*/max_radius,
+//                             /*free_area_draws=*/20000);
+//   double r = rule.Radius(n);   // the planners' radius for n samples / nodes
+//
+// The rule needs mu(X_free) > 0, and the Monte-Carlo estimate is 0 when no
+// draw lands in free space (a narrow corridor, or very few draws). Deviation
+// from the paper (which assumes mu known): the planners then use the
+// one-sided 95% upper confidence bound of the free share, 1 - 0.05^(1/draws)
+// (the "rule of three", about 3 / draws), times the workspace area: a radius
+// at least the rule's for the true measure with 95% confidence, finite, and
+// unused whenever the estimate is > 0 (every shipped scenario). Every radius
+// is also capped by the workspace diagonal (no two positions are farther
+// apart, so a larger radius finds nothing more).
 #ifndef KINOPLAN_PLANNING_CONNECTION_RADIUS_H_
 #define KINOPLAN_PLANNING_CONNECTION_RADIUS_H_
 
 #include <cmath>
 
 #include "base/check.h"
+#include "collision/collision_checker.h"
 
 namespace kinoplan {
 
@@ -36,6 +51,35 @@ inline double FmtConnectionRadius(int d, int n, double free_measure, double eta)
          std::pow(free_measure / UnitBallVolume(d), inv_d) *
          std::pow(std::log(static_cast<double>(n)) / n, inv_d);
 }
+
+// The free measure the rule uses for a Monte-Carlo `estimate` (workspace
+// measure * free draws / draws): the estimate when > 0, else the 95% upper
+// confidence bound above (> 0 for any draws >= 1).
+inline double FreeMeasureForRadius(double estimate, double workspace_measure, int draws) {
+  KINOPLAN_CHECK(draws >= 1 && workspace_measure > 0 && estimate >= 0);
+  if (estimate > 0) return estimate;
+  return workspace_measure * (1.0 - std::pow(0.05, 1.0 / draws));
+}
+
+// The planners' radius: a fixed radius, or the rule above with d = 2 and the
+// free area of the workspace (EstimateFreeArea, sampler.h); either capped by
+// `cap` and by the workspace diagonal.
+class ConnectionRadiusRule {
+ public:
+  // fixed > 0: that radius; fixed == 0: the rule with `eta`; cap > 0 (may be
+  // +inf); free_area_draws >= 1 (only drawn when fixed == 0).
+  ConnectionRadiusRule(const CollisionChecker& workspace, double fixed, double eta, double cap,
+                       int free_area_draws);
+
+  // The radius for n samples (n < 2 is taken as 2); finite and > 0.
+  double Radius(int n) const;
+  // mu(X_free) the rule uses (0 for a fixed radius).
+  double free_measure() const { return free_measure_; }
+
+ private:
+  double fixed_, eta_, cap_;
+  double free_measure_ = 0.0;
+};
 
 }  // namespace kinoplan
 

@@ -11,22 +11,144 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "base/check.h"
+#include "planning/connect.h"
 #include "planning/connection_radius.h"
-#include "planning/edge_checker.h"
 #include "planning/goal_region.h"
-#include "planning/neighbor_index.h"
+#include "planning/sample_set.h"
 #include "planning/sampler.h"
 
 namespace kinoplan {
 namespace {
 
-using internal::ScopedTimer;
-using internal::Stopwatch;
+using internal::Deadline;
 
-enum class Status : char { kUnvisited, kOpen, kClosed };
+// One FMT* search over a drawn sample set (Janson et al., Algorithm 1):
+// V_unvisited / V_open / V_closed as the per-sample status, the open heap,
+// the tree, and the paper's lines as the steps below.
+class FmtSearch {
+ public:
+  FmtSearch(const FmtStarOptions& options, const PlanningProblem& problem,
+            const SampleSet& samples, double r, const Deadline& deadline, PlannerResult* result)
+      : problem_(problem),
+        samples_(samples),
+        r_(r),
+        deadline_(deadline),
+        result_(result),
+        tree_(result->tree),
+        near_(*problem.collision, samples, r, &result->stats),
+        connect_(problem, options.steer_tolerance, options.collision_resolution_s,
+                 &result->stats),
+        parents_(problem.system->state_dim()),
+        status_(samples.size(), Status::kUnvisited),
+        node_of_(samples.size(), -1) {}
 
-constexpr int kStartId = 0;
-constexpr int kGoalId = 1;
+  // z = start; repeat: expand z; open += new nodes, close z, z = least-cost
+  // open node; until the goal is a node, open is empty or time is up.
+  void Run() {
+    node_of_[SampleSet::kStart] = tree_.AddRoot(*problem_.system, problem_.start);
+    status_[SampleSet::kStart] = Status::kOpen;
+    int z = SampleSet::kStart;
+    while (true) {
+      if (deadline_.Expired()) return TimedOut();
+      ++expansions_;
+      if (Expand(z)) return Solved();
+      if (!NextZ(&z)) return deadline_.Expired() ? TimedOut() : Exhausted();
+    }
+  }
+
+ private:
+  enum class Status : char { kUnvisited, kOpen, kClosed };
+
+  // For each unvisited y near z: x* = its best open parent; connect x* -> y;
+  // a connected y joins the new-open set. True when y was the goal.
+  bool Expand(int z) {
+    new_open_.clear();
+    for (int y : near_.Near(z)) {
+      if (status_[y] != Status::kUnvisited) continue;
+      const int parent = BestOpenParent(y);
+      if (parent < 0) continue;
+      if (connect_.TryConnect(tree_.node(parent), samples_.Target(y), &edge_) !=
+          ConnectOutcome::kConnected) {
+        continue;
+      }
+      node_of_[y] = tree_.AddChild(*problem_.system, parent, std::move(edge_));
+      edge_ = Edge();
+      new_open_.push_back(y);
+      if (y == SampleSet::kGoal) return true;
+    }
+    return false;
+  }
+
+  // argmin over open x within r of y of cost(x) + SegCost(x, y), as a tree
+  // node (the smallest sample id among ties); -1 when none can steer to y.
+  int BestOpenParent(int y) {
+    candidates_.clear();
+    for (int x : near_.Near(y)) {
+      if (status_[x] == Status::kOpen) candidates_.push_back(node_of_[x]);
+    }
+    if (candidates_.empty()) return -1;  // cannot happen for y near z (z is open)
+    parents_.Rank(tree_, candidates_, samples_.Target(y), &connect_);
+    const int j = parents_.Best();
+    return j < 0 ? -1 : parents_.node(j);
+  }
+
+  // open += new-open; close z; *z = the open node of least cost-to-come
+  // (ties: smallest sample id). False when open is empty. Every node is
+  // pushed once, when it opens, and popped once, when it becomes z.
+  bool NextZ(int* z) {
+    for (int y : new_open_) {
+      status_[y] = Status::kOpen;
+      open_.push({tree_.node(node_of_[y]).cost, y});
+    }
+    status_[*z] = Status::kClosed;
+    if (open_.empty()) return false;
+    *z = open_.top().second;
+    open_.pop();
+    return true;
+  }
+
+  void Solved() {
+    const int goal = node_of_[SampleSet::kGoal];
+    const double cost = tree_.node(goal).cost;
+    ++result_->stats.goal_connections;
+    result_->goal_node = goal;
+    result_->status = PlannerStatus::kSolved;
+    result_->anytime.push_back({deadline_.elapsed_s(), expansions_, cost});
+    result_->message = absl::StrFormat("solved: cost %.6g, %d nodes, %d expansions, r = %.4g",
+                                       cost, tree_.size(), expansions_, r_);
+  }
+  void TimedOut() {
+    result_->status = PlannerStatus::kTimedOut;
+    result_->message =
+        absl::StrFormat("time limit %.3g s reached after %d expansions, goal not reached",
+                        deadline_.limit_s(), expansions_);
+  }
+  void Exhausted() {
+    result_->status = PlannerStatus::kNoSolution;
+    result_->message = absl::StrFormat(
+        "the open set emptied after %d expansions (%d of %d samples reached, "
+        "r = %.4g); the goal is unreachable at this sampling",
+        expansions_, tree_.size() - 1, samples_.size() - 2, r_);
+  }
+
+  const PlanningProblem& problem_;
+  const SampleSet& samples_;
+  const double r_;
+  const Deadline& deadline_;
+  PlannerResult* result_;
+  Tree& tree_;
+  SampleNeighborhoods near_;
+  Connector connect_;
+  ParentRanking parents_;
+  std::vector<Status> status_;
+  std::vector<int> node_of_;  // tree node of each sample, -1 while unvisited
+  // Open set: least cost-to-come first, ties by sample id (deterministic).
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open_;
+  std::vector<int> new_open_, candidates_;
+  Edge edge_;
+  int64_t expansions_ = 0;
+};
 
 }  // namespace
 
@@ -80,225 +202,41 @@ absl::Status FmtStar::ValidateFor(const PlanningProblem& problem) const {
   return absl::OkStatus();
 }
 
-void FmtStar::DoSolve(const PlanningProblem& problem, const Termination& termination,
-                      PlannerResult* result) {
-  Stopwatch watch;
-  const System& system = *problem.system;
-  Steering& steering = *problem.steering;
-  PlannerStats& stats = result->stats;
-  const bool full_samples = options_.sample_space == FmtStarOptions::SampleSpace::kFull;
-  const int dim = system.state_dim();
-
-  // Samples: 0 = start, 1 = goal, 2.. = drawn.
-  const int n = options_.num_samples;
-  std::vector<Eigen::Vector2d> pos;
-  std::vector<StateVector> target;  // full target state (only where is_full)
-  std::vector<char> is_full;
-  pos.reserve(n + 2);
-  target.reserve(n + 2);
-  is_full.reserve(n + 2);
-  pos.push_back(system.Position(problem.start));
-  target.push_back(problem.start);
-  is_full.push_back(1);
+void FmtStar::DoSolve(const PlanningProblem& problem, const Termination& /*termination*/,
+                      const internal::Deadline& deadline, PlannerResult* result) {
   const std::optional<Eigen::Vector2d> goal_target = GoalTarget(problem);
   if (!goal_target) {
     result->status = PlannerStatus::kNoSolution;
     result->message = "no free position within the goal tolerance (goal_region.h)";
     return;
   }
-  pos.push_back(*goal_target);
-  target.push_back(problem.goal_state.value_or(StateVector()));
-  is_full.push_back(problem.goal_state.has_value());
-
+  // V = {start, goal} + n samples.
+  const int n = options_.num_samples;
+  SampleSet samples(problem, *goal_target);
   Rng rng(options_.seed);
-  {
-    PositionSampler positions(*problem.collision);
-    FullStateSampler states(problem);
-    for (int k = 0; k < n; ++k) {
-      if ((k & 255) == 255 && watch.Seconds() > termination.time_limit_s) {
-        result->status = PlannerStatus::kTimedOut;
-        result->message = absl::StrFormat("time limit %.3g s reached while sampling (%d of %d)",
-                                          termination.time_limit_s, k, n);
-        return;
-      }
-      StateVector x;
-      Eigen::Vector2d p;
-      bool ok;
-      if (full_samples) {
-        ok = states.Sample(&rng, &x);
-        if (ok) p = system.Position(x);
-      } else {
-        ok = positions.Sample(&rng, &p);
-      }
-      if (!ok) {
-        result->status = PlannerStatus::kNoSolution;
-        result->message = "could not sample a free position: the workspace is (almost) full";
-        return;
-      }
-      pos.push_back(p);
-      target.push_back(full_samples ? x : StateVector());
-      is_full.push_back(full_samples);
-    }
-  }
-  stats.samples = n;
-  result->samples.assign(pos.begin() + 2, pos.end());
-
-  const double cap = std::min(options_.max_radius, problem.max_radius);
-  double r = options_.radius;
-  if (r == 0.0) {
-    const double area = EstimateFreeArea(*problem.collision, options_.free_area_draws);
-    r = area > 0 ? FmtConnectionRadius(2, std::max(n, 2), area, options_.radius_eta) : cap;
-  }
-  r = std::min(r, cap);
-  result->radius = r;
-
-  const int total = static_cast<int>(pos.size());
-  NeighborIndex index(problem.collision->workspace_min(), problem.collision->workspace_max(), r);
-  for (int i = 0; i < total; ++i) index.Insert(i, pos[i]);
-
-  std::vector<std::vector<int>> near(total);
-  std::vector<char> near_done(total, 0);
-  auto Near = [&](int i) -> const std::vector<int>& {
-    if (!near_done[i]) {
-      ScopedTimer t(&stats.neighbor_s);
-      ++stats.neighbor_queries;
-      index.Radius(pos[i], r, &near[i]);
-      near_done[i] = 1;
-    }
-    return near[i];
-  };
-
-  std::vector<Status> status(total, Status::kUnvisited);
-  std::vector<int> node_of(total, -1);
-  Tree& tree = result->tree;
-  node_of[kStartId] = tree.AddRoot(system, problem.start);
-  status[kStartId] = Status::kOpen;
-
-  // Open set: least cost-to-come first, ties by sample id (deterministic).
-  using Entry = std::pair<double, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
-
-  EdgeChecker edges(system, *problem.collision, options_.collision_resolution_s);
-  Eigen::MatrixXd cand_states(dim, 64);
-  Eigen::VectorXd cand_costs(64);
-  std::vector<int> cand;
-  std::vector<int> new_open;
-  Edge edge;
-
-  int z = kStartId;
-  int64_t expansions = 0;
-  while (true) {
-    if (watch.Seconds() > termination.time_limit_s) {
+  int drawn = 0;
+  switch (DrawSamples(problem, options_.sample_space == FmtStarOptions::SampleSpace::kFull, n,
+                      &rng, deadline, &samples, &drawn)) {
+    case DrawOutcome::kDone:
+      break;
+    case DrawOutcome::kTimedOut:
       result->status = PlannerStatus::kTimedOut;
-      result->message = absl::StrFormat(
-          "time limit %.3g s reached after %d expansions, goal not reached",
-          termination.time_limit_s, expansions);
+      result->message = absl::StrFormat("time limit %.3g s reached while sampling (%d of %d)",
+                                        deadline.limit_s(), drawn, n);
       return;
-    }
-    ++expansions;
-    new_open.clear();
-    for (int y : Near(z)) {
-      if (status[y] != Status::kUnvisited) continue;
-      // Candidate parents: open nodes near y.
-      cand.clear();
-      for (int x : Near(y)) {
-        if (status[x] == Status::kOpen) cand.push_back(x);
-      }
-      if (cand.empty()) continue;  // cannot happen for y near z (z is open), kept for safety
-      const int k = static_cast<int>(cand.size());
-      if (cand_states.cols() < k) {
-        cand_states.resize(dim, 2 * k);
-        cand_costs.resize(2 * k);
-      }
-      {
-        ScopedTimer t(&stats.segcost_s);
-        if (is_full[y]) {
-          for (int j = 0; j < k; ++j) {
-            cand_costs[j] = steering.SegCostFull(tree.node(node_of[cand[j]]).state, target[y]);
-          }
-        } else {
-          for (int j = 0; j < k; ++j) cand_states.col(j) = tree.node(node_of[cand[j]]).state;
-          steering.SegCostPartialBatch(cand_states.leftCols(k), pos[y], cand_costs.head(k));
-          ++stats.segcost_batches;
-        }
-        stats.segcost_evaluations += k;
-      }
-      int best = -1;
-      double best_cost = std::numeric_limits<double>::infinity();
-      for (int j = 0; j < k; ++j) {
-        const double c = tree.node(node_of[cand[j]]).cost + cand_costs[j];
-        if (c < best_cost) {  // strict: the smallest sample id wins ties
-          best_cost = c;
-          best = cand[j];
-        }
-      }
-      if (best < 0) continue;  // every SegCost infinite: y not steerable from here
-      const StateVector& from = tree.node(node_of[best]).state;
-      bool steered;
-      {
-        ScopedTimer t(&stats.steer_s);
-        ++stats.steer_calls;
-        steered = is_full[y] ? steering.SteerFull(from, target[y], &edge)
-                             : steering.SteerPartial(from, pos[y], &edge);
-      }
-      if (!steered) {
-        ++stats.steer_failures;
-        continue;
-      }
-      const double tolerance = is_full[y] ? 1e-6 : options_.steer_tolerance;
-      const double miss = is_full[y]
-                              ? (edge.end_state - target[y]).cwiseAbs().maxCoeff()
-                              : (system.Position(edge.end_state) - pos[y]).norm();
-      const bool in_goal =
-          y != kGoalId ||
-          (system.Position(edge.end_state) - problem.goal_position).norm() <= problem.goal_tolerance;
-      if (!(miss <= tolerance) || !in_goal) {
-        ++stats.steer_rejected_error;
-        continue;
-      }
-      EdgeVerdict verdict;
-      {
-        ScopedTimer t(&stats.collision_s);
-        ++stats.edge_checks;
-        verdict = edges.Check(edge.trajectory);
-      }
-      if (verdict != EdgeVerdict::kValid) {
-        ++(verdict == EdgeVerdict::kCollision ? stats.edges_in_collision
-                                              : stats.edges_out_of_bounds);
-        continue;
-      }
-      node_of[y] = tree.AddChild(system, node_of[best], std::move(edge));
-      edge = Edge();
-      new_open.push_back(y);
-      if (y == kGoalId) {
-        ++stats.goal_connections;
-        result->goal_node = node_of[y];
-        result->status = PlannerStatus::kSolved;
-        result->anytime.push_back({watch.Seconds(), expansions, tree.node(node_of[y]).cost});
-        result->message = absl::StrFormat(
-            "solved: cost %.6g, %d nodes, %d expansions, r = %.4g", tree.node(node_of[y]).cost,
-            tree.size(), expansions, r);
-        return;
-      }
-    }
-    for (int y : new_open) {
-      status[y] = Status::kOpen;
-      open.push({tree.node(node_of[y]).cost, y});
-    }
-    status[z] = Status::kClosed;
-    // Every node is pushed once, when it opens, and popped once, when it
-    // becomes z: the heap holds exactly the open nodes.
-    if (open.empty()) {
+    case DrawOutcome::kWorkspaceFull:
       result->status = PlannerStatus::kNoSolution;
-      result->message = absl::StrFormat(
-          "the open set emptied after %d expansions (%d of %d samples reached, "
-          "r = %.4g); the goal is unreachable at this sampling",
-          expansions, tree.size() - 1, n, r);
+      result->message = "could not sample a free position: the workspace is (almost) full";
       return;
-    }
-    z = open.top().second;
-    open.pop();
   }
+  result->stats.samples = n;
+  result->samples.assign(samples.positions().begin() + 2, samples.positions().end());
+  // r_n, then the search.
+  result->radius = ConnectionRadiusRule(*problem.collision, options_.radius, options_.radius_eta,
+                                        std::min(options_.max_radius, problem.max_radius),
+                                        options_.free_area_draws)
+                       .Radius(n);
+  FmtSearch(options_, problem, samples, result->radius, deadline, result).Run();
 }
 
 }  // namespace kinoplan

@@ -105,7 +105,7 @@ class FmtStar final : public Planner {
  private:
   absl::Status ValidateFor(const PlanningProblem& problem) const override;
   void DoSolve(const PlanningProblem& problem, const Termination& termination,
-               PlannerResult* result) override;
+               const internal::Deadline& deadline, PlannerResult* result) override;
 
   FmtStarOptions options_;
 };

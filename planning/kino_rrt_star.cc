@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
+#include <limits>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -10,19 +10,204 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "base/check.h"
+#include "planning/connect.h"
 #include "planning/connection_radius.h"
-#include "planning/edge_checker.h"
 #include "planning/goal_region.h"
-#include "planning/neighbor_index.h"
 #include "planning/sampler.h"
 
 namespace kinoplan {
 namespace {
 
-using internal::ScopedTimer;
-using internal::Stopwatch;
+using internal::Deadline;
 
 constexpr double kImprovement = 1e-9;  // a cost must drop by more than this to count
+
+// One Kino-RRT* run: the tree, its neighbour index and the goal leaf as
+// members, one iteration's steps (sample, near set, choose parent, rewire,
+// improve the goal) as methods.
+class RrtSearch {
+ public:
+  RrtSearch(const KinoRrtStarOptions& options, const PlanningProblem& problem,
+            const Eigen::Vector2d& goal_target, const Deadline& deadline, PlannerResult* result)
+      : options_(options),
+        problem_(problem),
+        system_(*problem.system),
+        goal_target_(goal_target),
+        deadline_(deadline),
+        result_(result),
+        tree_(result->tree),
+        radius_(*problem.collision, options.radius, options.radius_eta,
+                std::min(options.max_radius, problem.max_radius), options.free_area_draws),
+        index_(*problem.collision, radius_.Radius(options.max_iterations), &result->stats),
+        connect_(problem, options.steer_tolerance, options.collision_resolution_s,
+                 &result->stats),
+        parents_(system_.state_dim()),
+        sampler_(*problem.collision),
+        rng_(options.seed) {}
+
+  void Run() {
+    tree_.AddRoot(system_, problem_.start);
+    index_.Insert(0, tree_.node(0).position);
+    double r = radius_.Radius(1);
+    bool timed_out = false;
+    int64_t it = 0;
+    for (; it < options_.max_iterations; ++it) {
+      if (deadline_.Expired()) {
+        timed_out = true;
+        break;
+      }
+      ++result_->stats.samples;
+      Eigen::Vector2d p;
+      if (!sampler_.Sample(&rng_, &p)) break;
+      result_->samples.push_back(p);
+      r = radius_.Radius(tree_.size() - (goal_ >= 0 ? 1 : 0));
+      if (!NearSet(r, &p)) continue;
+      const int x_new = ChooseParent(p);
+      if (x_new < 0) continue;
+      Rewire(x_new, r);
+      ImproveGoal(r);
+      if (goal_ >= 0 && tree_.node(goal_).cost < last_logged_) {
+        last_logged_ = tree_.node(goal_).cost;
+        result_->anytime.push_back({deadline_.elapsed_s(), it + 1, last_logged_});
+      }
+    }
+    result_->radius = r;
+    Finish(it, timed_out);
+  }
+
+ private:
+  // near_ = nodes within r of p; if none, p is pulled to distance r of the
+  // nearest node (the RRT steer-towards) and near_ = the nodes near it (at
+  // least that nearest one). False when the pulled p is in collision.
+  bool NearSet(double r, Eigen::Vector2d* p) {
+    index_.Radius(*p, r, &near_);
+    if (!near_.empty()) return true;
+    const int nearest = index_.Nearest(*p);
+    const Eigen::Vector2d q = tree_.node(nearest).position;
+    *p = q + (*p - q) * (r / (*p - q).norm()) * (1.0 - 1e-9);
+    if (!problem_.collision->PointFree(*p)) return false;
+    index_.Radius(*p, r, &near_);
+    if (near_.empty()) near_.push_back(nearest);
+    return true;
+  }
+
+  // The near nodes in order of cost + SegCostPartial; the first of the best
+  // max_parent_attempts whose PFF edge connects gives x_new (-1: none).
+  int ChooseParent(const Eigen::Vector2d& p) {
+    const ConnectTarget target = ConnectTarget::Partial(p);
+    parents_.Rank(tree_, near_, target, &connect_);
+    const std::vector<int>& order = parents_.Sorted();
+    for (int a = 0; a < std::min(parents_.size(), options_.max_parent_attempts); ++a) {
+      const int j = order[a];
+      if (!std::isfinite(parents_.total(j))) break;
+      const int parent = parents_.node(j);
+      if (connect_.TryConnect(tree_.node(parent), target, &edge_) != ConnectOutcome::kConnected) {
+        continue;
+      }
+      const int x_new = tree_.AddChild(system_, parent, std::move(edge_));
+      edge_ = Edge();
+      goal_edge_failed_.push_back(0);
+      index_.Insert(x_new, tree_.node(x_new).position);
+      return x_new;
+    }
+    return -1;
+  }
+
+  // q within r of x_new becomes x_new's child when cost(x_new) +
+  // SegCostFull(x_new, q) and then the exact edge's cost beat cost(q).
+  void Rewire(int x_new, double r) {
+    index_.Radius(tree_.node(x_new).position, r, &near_);
+    for (int q : near_) {
+      if (q == 0 || q == x_new || q == tree_.node(x_new).parent) continue;
+      const double sc = connect_.SegCostFull(tree_.node(x_new).state, tree_.node(q).state);
+      const double bound = tree_.node(q).cost - kImprovement;
+      if (!(tree_.node(x_new).cost + sc < bound)) continue;
+      if (connect_.TryConnect(tree_.node(x_new), ConnectTarget::Full(tree_.node(q).state),
+                              &edge_, bound) != ConnectOutcome::kConnected) {
+        continue;
+      }
+      tree_.Reparent(system_, q, x_new, std::move(edge_));
+      edge_ = Edge();
+      ++result_->stats.rewires;
+    }
+  }
+
+  // Offers the nodes near the goal as its parent (see the header); a node
+  // whose goal edge failed is not offered again.
+  void ImproveGoal(double r) {
+    index_.Radius(goal_target_, r, &near_);
+    near_.erase(std::remove_if(near_.begin(), near_.end(),
+                               [&](int i) { return goal_edge_failed_[i] || i == goal_; }),
+                near_.end());
+    if (near_.empty()) return;
+    const ConnectTarget target = problem_.goal_state
+                                     ? ConnectTarget::Full(*problem_.goal_state, /*goal=*/true)
+                                     : ConnectTarget::Partial(goal_target_, /*goal=*/true);
+    parents_.Rank(tree_, near_, target, &connect_);
+    const double bound = (goal_ >= 0 ? tree_.node(goal_).cost
+                                     : std::numeric_limits<double>::infinity()) -
+                         kImprovement;
+    for (int j : parents_.Sorted()) {
+      if (!(parents_.total(j) < bound)) return;  // sorted: nothing better follows
+      const int x = parents_.node(j);
+      if (goal_ >= 0 && tree_.node(goal_).parent == x) continue;  // its cost already counts
+      const ConnectOutcome outcome = connect_.TryConnect(tree_.node(x), target, &edge_, bound);
+      if (outcome == ConnectOutcome::kNotCheaper) continue;
+      if (outcome != ConnectOutcome::kConnected) {
+        goal_edge_failed_[x] = 1;
+        continue;
+      }
+      ++result_->stats.goal_connections;
+      if (goal_ < 0) {
+        goal_ = tree_.AddChild(system_, x, std::move(edge_));
+        goal_edge_failed_.push_back(1);  // the goal is never a parent
+      } else {
+        tree_.MoveLeaf(system_, goal_, x, std::move(edge_));
+      }
+      edge_ = Edge();
+      return;
+    }
+  }
+
+  void Finish(int64_t it, bool timed_out) {
+    if (goal_ >= 0) {
+      result_->status = PlannerStatus::kSolved;
+      result_->goal_node = goal_;
+      result_->message = absl::StrFormat(
+          "solved: cost %.6g after %d iterations (%d improvements), %d nodes, %d rewires",
+          tree_.node(goal_).cost, it, result_->anytime.size(), tree_.size(),
+          result_->stats.rewires);
+    } else if (timed_out) {
+      result_->status = PlannerStatus::kTimedOut;
+      result_->message =
+          absl::StrFormat("time limit %.3g s reached after %d iterations, goal not reached",
+                          deadline_.limit_s(), it);
+    } else {
+      result_->status = PlannerStatus::kNoSolution;
+      result_->message = absl::StrFormat("%d iterations (%d nodes) did not reach the goal", it,
+                                         tree_.size());
+    }
+  }
+
+  const KinoRrtStarOptions& options_;
+  const PlanningProblem& problem_;
+  const System& system_;
+  const Eigen::Vector2d goal_target_;
+  const Deadline& deadline_;
+  PlannerResult* result_;
+  Tree& tree_;
+  const ConnectionRadiusRule radius_;
+  CountedNeighborIndex index_;
+  Connector connect_;
+  ParentRanking parents_;
+  PositionSampler sampler_;
+  Rng rng_;
+  int goal_ = -1;                         // tree node of the goal leaf
+  std::vector<char> goal_edge_failed_ = std::vector<char>(1, 0);  // per node
+  std::vector<int> near_;
+  Edge edge_;
+  double last_logged_ = std::numeric_limits<double>::infinity();
+};
 
 }  // namespace
 
@@ -73,270 +258,15 @@ absl::Status KinoRrtStar::ValidateFor(const PlanningProblem& problem) const {
   return absl::OkStatus();
 }
 
-void KinoRrtStar::DoSolve(const PlanningProblem& problem, const Termination& termination,
-                          PlannerResult* result) {
-  Stopwatch watch;
-  const System& system = *problem.system;
-  Steering& steering = *problem.steering;
-  PlannerStats& stats = result->stats;
-  Tree& tree = result->tree;
-  const int dim = system.state_dim();
-  const bool full_goal = problem.goal_state.has_value();
-
+void KinoRrtStar::DoSolve(const PlanningProblem& problem, const Termination& /*termination*/,
+                          const internal::Deadline& deadline, PlannerResult* result) {
   const std::optional<Eigen::Vector2d> goal_target = GoalTarget(problem);
   if (!goal_target) {
     result->status = PlannerStatus::kNoSolution;
     result->message = "no free position within the goal tolerance (goal_region.h)";
     return;
   }
-
-  const double cap = std::min(options_.max_radius, problem.max_radius);
-  const double area = options_.radius > 0
-                          ? 0.0
-                          : EstimateFreeArea(*problem.collision, options_.free_area_draws);
-  auto RadiusFor = [&](int nodes) {
-    if (options_.radius > 0) return std::min(options_.radius, cap);
-    if (!(area > 0)) return cap;
-    return std::min(cap, FmtConnectionRadius(2, std::max(nodes, 2), area, options_.radius_eta));
-  };
-
-  tree.AddRoot(system, problem.start);
-  NeighborIndex index(problem.collision->workspace_min(), problem.collision->workspace_max(),
-                      RadiusFor(options_.max_iterations));
-  index.Insert(0, tree.node(0).position);
-  int goal = -1;
-  std::vector<char> goal_edge_failed(1, 0);  // per node: its edge to the goal is invalid
-
-  PositionSampler sampler(*problem.collision);
-  EdgeChecker edges(system, *problem.collision, options_.collision_resolution_s);
-  Rng rng(options_.seed);
-
-  std::vector<int> near;
-  std::vector<int> order;
-  Eigen::MatrixXd cand_states(dim, 64);
-  Eigen::VectorXd cand_costs(64);
-  Edge edge;
-
-  auto Gather = [&](const std::vector<int>& ids) {
-    const int k = static_cast<int>(ids.size());
-    if (cand_states.cols() < k) {
-      cand_states.resize(dim, 2 * k);
-      cand_costs.resize(2 * k);
-    }
-    for (int j = 0; j < k; ++j) cand_states.col(j) = tree.node(ids[j]).state;
-  };
-  auto Validate = [&](const Edge& e) {
-    ScopedTimer t(&stats.collision_s);
-    ++stats.edge_checks;
-    const EdgeVerdict v = edges.Check(e.trajectory);
-    if (v == EdgeVerdict::kCollision) ++stats.edges_in_collision;
-    if (v == EdgeVerdict::kOutOfBounds) ++stats.edges_out_of_bounds;
-    return v == EdgeVerdict::kValid;
-  };
-  auto Radius = [&](const Eigen::Vector2d& p, double rad, std::vector<int>* out) {
-    ScopedTimer t(&stats.neighbor_s);
-    ++stats.neighbor_queries;
-    index.Radius(p, rad, out);
-  };
-
-  // Offers the nodes near the goal as its parent (see the header).
-  auto ImproveGoal = [&](double rad) {
-    Radius(*goal_target, rad, &near);
-    near.erase(std::remove_if(near.begin(), near.end(),
-                              [&](int i) { return goal_edge_failed[i] || i == goal; }),
-               near.end());
-    if (near.empty()) return;
-    const int k = static_cast<int>(near.size());
-    {
-      ScopedTimer t(&stats.segcost_s);
-      if (full_goal) {
-        for (int j = 0; j < k; ++j) {
-          cand_costs.resize(std::max<Eigen::Index>(cand_costs.size(), k));
-          cand_costs[j] = steering.SegCostFull(tree.node(near[j]).state, *problem.goal_state);
-        }
-      } else {
-        Gather(near);
-        steering.SegCostPartialBatch(cand_states.leftCols(k), *goal_target, cand_costs.head(k));
-        ++stats.segcost_batches;
-      }
-      stats.segcost_evaluations += k;
-    }
-    order.resize(k);
-    std::iota(order.begin(), order.end(), 0);
-    std::vector<double> total(k);
-    for (int j = 0; j < k; ++j) total[j] = tree.node(near[j]).cost + cand_costs[j];
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return total[a] < total[b]; });
-    const double current = goal >= 0 ? tree.node(goal).cost
-                                     : std::numeric_limits<double>::infinity();
-    for (int j : order) {
-      if (!(total[j] < current - kImprovement)) return;  // sorted: nothing better follows
-      const int x = near[j];
-      if (goal >= 0 && tree.node(goal).parent == x) continue;  // its cost already counts
-      bool steered;
-      {
-        ScopedTimer t(&stats.steer_s);
-        ++stats.steer_calls;
-        steered = full_goal ? steering.SteerFull(tree.node(x).state, *problem.goal_state, &edge)
-                            : steering.SteerPartial(tree.node(x).state, *goal_target, &edge);
-      }
-      if (!steered) {
-        ++stats.steer_failures;
-        goal_edge_failed[x] = 1;
-        continue;
-      }
-      const double miss = full_goal
-                              ? (edge.end_state - *problem.goal_state).cwiseAbs().maxCoeff()
-                              : (system.Position(edge.end_state) - *goal_target).norm();
-      const double tol = full_goal ? 1e-6 : options_.steer_tolerance;
-      const bool in_goal = (system.Position(edge.end_state) - problem.goal_position).norm() <=
-                           problem.goal_tolerance;
-      if (!(miss <= tol) || !in_goal) {
-        ++stats.steer_rejected_error;
-        goal_edge_failed[x] = 1;
-        continue;
-      }
-      if (!(tree.node(x).cost + edge.cost < current - kImprovement)) continue;
-      if (!Validate(edge)) {
-        goal_edge_failed[x] = 1;
-        continue;
-      }
-      ++stats.goal_connections;
-      if (goal < 0) {
-        goal = tree.AddChild(system, x, std::move(edge));
-        goal_edge_failed.push_back(1);  // the goal is never a parent
-      } else {
-        tree.MoveLeaf(system, goal, x, std::move(edge));
-      }
-      edge = Edge();
-      return;
-    }
-  };
-
-  double last_logged = std::numeric_limits<double>::infinity();
-  double r = RadiusFor(1);
-  bool timed_out = false;
-  int64_t it = 0;
-  for (; it < options_.max_iterations; ++it) {
-    if (watch.Seconds() > termination.time_limit_s) {
-      timed_out = true;
-      break;
-    }
-    ++stats.samples;
-    Eigen::Vector2d p;
-    if (!sampler.Sample(&rng, &p)) break;
-    result->samples.push_back(p);
-    const int nodes = tree.size() - (goal >= 0 ? 1 : 0);
-    r = RadiusFor(nodes);
-    Radius(p, r, &near);
-    if (near.empty()) {
-      int nearest;
-      {
-        ScopedTimer t(&stats.neighbor_s);
-        ++stats.neighbor_queries;
-        nearest = index.Nearest(p);
-      }
-      const Eigen::Vector2d q = tree.node(nearest).position;
-      p = q + (p - q) * (r / (p - q).norm()) * (1.0 - 1e-9);
-      if (!problem.collision->PointFree(p)) continue;
-      Radius(p, r, &near);
-      if (near.empty()) near.push_back(nearest);
-    }
-    // Parents in order of cost + SegCost.
-    const int k = static_cast<int>(near.size());
-    Gather(near);
-    {
-      ScopedTimer t(&stats.segcost_s);
-      steering.SegCostPartialBatch(cand_states.leftCols(k), p, cand_costs.head(k));
-      ++stats.segcost_batches;
-      stats.segcost_evaluations += k;
-    }
-    order.resize(k);
-    std::iota(order.begin(), order.end(), 0);
-    std::vector<double> total(k);
-    for (int j = 0; j < k; ++j) total[j] = tree.node(near[j]).cost + cand_costs[j];
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return total[a] < total[b]; });
-    int x_new = -1;
-    for (int a = 0; a < std::min(k, options_.max_parent_attempts); ++a) {
-      const int j = order[a];
-      if (!std::isfinite(total[j])) break;
-      const int parent = near[j];
-      bool steered;
-      {
-        ScopedTimer t(&stats.steer_s);
-        ++stats.steer_calls;
-        steered = steering.SteerPartial(tree.node(parent).state, p, &edge);
-      }
-      if (!steered) {
-        ++stats.steer_failures;
-        continue;
-      }
-      if (!((system.Position(edge.end_state) - p).norm() <= options_.steer_tolerance)) {
-        ++stats.steer_rejected_error;
-        continue;
-      }
-      if (!Validate(edge)) continue;
-      x_new = tree.AddChild(system, parent, std::move(edge));
-      edge = Edge();
-      goal_edge_failed.push_back(0);
-      index.Insert(x_new, tree.node(x_new).position);
-      break;
-    }
-    if (x_new < 0) continue;
-
-    // Rewire the nodes near x_new through it.
-    Radius(tree.node(x_new).position, r, &near);
-    for (int q : near) {
-      if (q == 0 || q == x_new || q == tree.node(x_new).parent) continue;
-      double sc;
-      {
-        ScopedTimer t(&stats.segcost_s);
-        ++stats.segcost_evaluations;
-        sc = steering.SegCostFull(tree.node(x_new).state, tree.node(q).state);
-      }
-      if (!(tree.node(x_new).cost + sc < tree.node(q).cost - kImprovement)) continue;
-      bool steered;
-      {
-        ScopedTimer t(&stats.steer_s);
-        ++stats.steer_calls;
-        steered = steering.SteerFull(tree.node(x_new).state, tree.node(q).state, &edge);
-      }
-      if (!steered) {
-        ++stats.steer_failures;
-        continue;
-      }
-      if (!((edge.end_state - tree.node(q).state).cwiseAbs().maxCoeff() <= 1e-6)) {
-        ++stats.steer_rejected_error;
-        continue;
-      }
-      if (!(tree.node(x_new).cost + edge.cost < tree.node(q).cost - kImprovement)) continue;
-      if (!Validate(edge)) continue;
-      tree.Reparent(system, q, x_new, std::move(edge));
-      edge = Edge();
-      ++stats.rewires;
-    }
-
-    ImproveGoal(r);
-    if (goal >= 0 && tree.node(goal).cost < last_logged) {
-      last_logged = tree.node(goal).cost;
-      result->anytime.push_back({watch.Seconds(), it + 1, last_logged});
-    }
-  }
-  result->radius = r;
-  if (goal >= 0) {
-    result->status = PlannerStatus::kSolved;
-    result->goal_node = goal;
-    result->message = absl::StrFormat(
-        "solved: cost %.6g after %d iterations (%d improvements), %d nodes, %d rewires",
-        tree.node(goal).cost, it, result->anytime.size(), tree.size(), stats.rewires);
-  } else if (timed_out) {
-    result->status = PlannerStatus::kTimedOut;
-    result->message = absl::StrFormat("time limit %.3g s reached after %d iterations, goal not reached",
-                                      termination.time_limit_s, it);
-  } else {
-    result->status = PlannerStatus::kNoSolution;
-    result->message = absl::StrFormat(
-        "%d iterations (%d nodes) did not reach the goal", it, tree.size());
-  }
+  RrtSearch(options_, problem, *goal_target, deadline, result).Run();
 }
 
 }  // namespace kinoplan

@@ -78,7 +78,7 @@ class KinoRrtStar final : public Planner {
  private:
   absl::Status ValidateFor(const PlanningProblem& problem) const override;
   void DoSolve(const PlanningProblem& problem, const Termination& termination,
-               PlannerResult* result) override;
+               const internal::Deadline& deadline, PlannerResult* result) override;
 
   KinoRrtStarOptions options_;
 };

@@ -11,12 +11,16 @@ namespace kinoplan {
 NeighborIndex::NeighborIndex(const Eigen::Vector2d& min, const Eigen::Vector2d& max,
                              double cell_size)
     : min_(min), cell_(cell_size) {
-  KINOPLAN_CHECK(cell_size > 0 && std::isfinite(cell_size)) << cell_size;
+  KINOPLAN_CHECK(cell_size > 0) << cell_size;  // +inf allowed
   KINOPLAN_CHECK((max.array() >= min.array()).all() && min.allFinite() && max.allFinite());
+  // A cell wider than the box holds all of it: clamp a huge (or infinite)
+  // size to the box's larger side (the grid geometry never changes a
+  // query's answer, only its cost).
+  const Eigen::Vector2d extent = max - min;
+  const double span = extent.maxCoeff();
+  double cell = span > 0 ? std::min(cell_size, span) : (std::isfinite(cell_size) ? cell_size : 1.0);
   // Cap the grid at 2^20 cells: a tiny radius in a big workspace must not
   // exhaust memory (cells just hold more points then).
-  const Eigen::Vector2d extent = max - min;
-  double cell = cell_size;
   while ((std::floor(extent.x() / cell) + 1) * (std::floor(extent.y() / cell) + 1) >
          (1 << 20)) {
     cell *= 2;

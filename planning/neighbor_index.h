@@ -23,7 +23,9 @@ namespace kinoplan {
 
 class NeighborIndex {
  public:
-  // `cell_size` > 0; choose it about equal to the typical query radius.
+  // `cell_size` > 0; choose it about equal to the typical query radius. A
+  // size beyond the box (even +inf) is clamped to the box's larger side, and
+  // any query radius, +inf included, is answered exactly.
   NeighborIndex(const Eigen::Vector2d& min, const Eigen::Vector2d& max, double cell_size);
 
   void Insert(int id, const Eigen::Vector2d& position);

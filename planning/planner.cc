@@ -30,8 +30,32 @@ absl::Status Termination::Validate() const {
   return absl::OkStatus();
 }
 
+namespace {
+
+// Sets the deadline as problem.steering's stop request for its lifetime
+// (none without a time limit).
+class ScopedStopRequest {
+ public:
+  ScopedStopRequest(Steering* steering, const internal::Deadline& deadline)
+      : steering_(std::isfinite(deadline.limit_s()) ? steering : nullptr) {
+    if (steering_ != nullptr) {
+      steering_->set_stop_request([&deadline] { return deadline.Expired(); });
+    }
+  }
+  ~ScopedStopRequest() {
+    if (steering_ != nullptr) steering_->set_stop_request(nullptr);
+  }
+  ScopedStopRequest(const ScopedStopRequest&) = delete;
+  ScopedStopRequest& operator=(const ScopedStopRequest&) = delete;
+
+ private:
+  Steering* steering_;
+};
+
+}  // namespace
+
 PlannerResult Planner::Solve(const PlanningProblem& problem, const Termination& termination) {
-  internal::Stopwatch watch;
+  const internal::Deadline deadline(termination.time_limit_s);
   PlannerResult result;
   absl::Status s = problem.Validate();
   if (s.ok()) s = termination.Validate();
@@ -39,10 +63,13 @@ PlannerResult Planner::Solve(const PlanningProblem& problem, const Termination& 
   if (!s.ok()) {
     result.status = PlannerStatus::kInvalidInput;
     result.message = absl::StrCat(name(), ": ", s.message());
-    result.stats.total_s = watch.Seconds();
+    result.stats.total_s = deadline.elapsed_s();
     return result;
   }
-  DoSolve(problem, termination, &result);
+  {
+    ScopedStopRequest stop(problem.steering, deadline);
+    DoSolve(problem, termination, deadline, &result);
+  }
   if (result.status == PlannerStatus::kSolved) {
     KINOPLAN_CHECK(result.goal_node > 0 && result.goal_node < result.tree.size())
         << result.goal_node;
@@ -54,7 +81,7 @@ PlannerResult Planner::Solve(const PlanningProblem& problem, const Termination& 
     result.solution.clear();
     result.cost = std::numeric_limits<double>::infinity();
   }
-  result.stats.total_s = watch.Seconds();
+  result.stats.total_s = deadline.elapsed_s();
   return result;
 }
 

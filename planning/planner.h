@@ -19,7 +19,12 @@
 // Solve() is non-virtual (Drake's NVI): it validates the problem, the
 // termination and the planner's options, runs DoSolve(), and extracts the
 // solution from the tree, so every planner gets the same checks and the same
-// extraction.
+// extraction. For the duration of DoSolve() it also sets a stop request on
+// problem.steering (Steering::set_stop_request) that turns true once the
+// time limit has passed, and clears it afterwards: a steering that polls it
+// (a long Ipopt solve) fails its call early, and the planner, which checks
+// the same deadline between its steps, ends with kTimedOut (or, Kino-RRT*,
+// its best solution). Without a time limit no stop request is set.
 #ifndef KINOPLAN_PLANNING_PLANNER_H_
 #define KINOPLAN_PLANNING_PLANNER_H_
 
@@ -96,6 +101,35 @@ struct PlannerResult {
   bool solved() const { return status == PlannerStatus::kSolved; }
 };
 
+namespace internal {
+
+// Wall-clock stopwatch for the per-phase timings.
+class Stopwatch {
+ public:
+  Stopwatch() : start_(std::chrono::steady_clock::now()) {}
+  double Seconds() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_;
+};
+
+// A time limit on a stopwatch started at construction.
+class Deadline {
+ public:
+  explicit Deadline(double limit_s) : limit_s_(limit_s) {}
+  bool Expired() const { return watch_.Seconds() > limit_s_; }
+  double elapsed_s() const { return watch_.Seconds(); }
+  double limit_s() const { return limit_s_; }
+
+ private:
+  double limit_s_;
+  Stopwatch watch_;
+};
+
+}  // namespace internal
+
 class Planner {
  public:
   virtual ~Planner() = default;
@@ -119,23 +153,13 @@ class Planner {
   virtual absl::Status ValidateFor(const PlanningProblem& problem) const = 0;
   // Fills the tree, samples, radius, stats and anytime log; sets status,
   // message and goal_node (the solution is extracted by Solve()).
+  // `deadline` is the termination's time limit on Solve()'s clock (the one
+  // the steering's stop request reads).
   virtual void DoSolve(const PlanningProblem& problem, const Termination& termination,
-                       PlannerResult* result) = 0;
+                       const internal::Deadline& deadline, PlannerResult* result) = 0;
 };
 
 namespace internal {
-
-// Wall-clock stopwatch for the per-phase timings.
-class Stopwatch {
- public:
-  Stopwatch() : start_(std::chrono::steady_clock::now()) {}
-  double Seconds() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  }
-
- private:
-  std::chrono::steady_clock::time_point start_;
-};
 
 // Adds the lifetime of the scope to *accumulator.
 class ScopedTimer {
