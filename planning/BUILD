@@ -340,44 +340,28 @@ cc_test(
     ],
 )
 
-# --- tests of the shared planner parts and of the loops' limits (issue 15).
+# --- tests of the shared planner parts (connect_test), the steering's stop
+# request (stop_request_test) and the narrow-corridor radius (issue 15).
 cc_test(
-    name = "stop_request_test",
+    name = "planner_parts_test",
     size = "small",
-    srcs = ["stop_request_test.cc"],
-    data = ["//data:scenarios"],
-    deps = [
-        ":fmt_star",
-        ":kino_rrt_star",
-        ":test_problem",
-        "//third_party:gtest_main",
+    srcs = [
+        "connect_test.cc",
+        "narrow_corridor_test.cc",
+        "stop_request_test.cc",
     ],
-)
-
-cc_test(
-    name = "narrow_corridor_test",
-    size = "small",
-    srcs = ["narrow_corridor_test.cc"],
-    data = ["testdata/di_corridor.json"],
+    data = [
+        "testdata/di_corridor.json",
+        "//data:scenarios",
+    ],
     deps = [
+        ":connect",
         ":connection_radius",
         ":fmt_star",
         ":kino_rrt_star",
         ":neighbor_index",
         ":sampler",
         ":solution_check",
-        ":test_problem",
-        "//third_party:gtest_main",
-    ],
-)
-
-cc_test(
-    name = "connect_test",
-    size = "small",
-    srcs = ["connect_test.cc"],
-    data = ["//data:scenarios"],
-    deps = [
-        ":connect",
         ":test_problem",
         "//third_party:gtest_main",
     ],
