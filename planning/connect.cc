@@ -95,7 +95,9 @@ void ParentRanking::Rank(const Tree& tree, const std::vector<int>& nodes,
     costs_.resize(2 * k);
   }
   if (target.full()) {
-    for (int j = 0; j < k; ++j) costs_[j] = connect->SegCostFull(tree.node(nodes_[j]).state, *target.state);
+    for (int j = 0; j < k; ++j) {
+      costs_[j] = connect->SegCostFull(tree.node(nodes_[j]).state, *target.state);
+    }
   } else if (k > 0) {
     for (int j = 0; j < k; ++j) states_.col(j) = tree.node(nodes_[j]).state;
     connect->SegCostPartialBatch(states_.leftCols(k), target.position, costs_.head(k));

@@ -11,7 +11,10 @@
 //   Edge edge;
 //   for (int j : parents.Sorted()) {                         // or parents.Best()
 //     if (connect.TryConnect(tree.node(parents.node(j)), target, &edge) ==
-//         ConnectOutcome::kConnected) { tree.AddChild(system, parents.node(j), std::move(edge)); break; }
+//         ConnectOutcome::kConnected) {
+//       tree.AddChild(system, parents.node(j), std::move(edge));
+//       break;
+//     }
 //   }
 //
 // TryConnect, in this order (each rejection counted once, as named):

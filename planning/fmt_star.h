@@ -22,6 +22,14 @@
 //            ended), y -> new-open
 //     open += new-open; open -= z; z = the open node of least cost-to-come
 //   until the goal is a node (solved) or open is empty (no solution).
+// In the code (fmt_star.cc) the loop is a per-solve FmtSearch whose steps
+// are the lines above: Expand(z) (for each unvisited y near z:
+// BestOpenParent(y), then connect.h's TryConnect), NextZ; the sample set and
+// its neighbourhoods are sample_set.h, r is connection_radius.h's rule.
+// Time limit: checked before every expansion (and every 256 samples); the
+// steering's stop request (planner.h) ends a long steer call at the same
+// deadline, and an open set that empties after the deadline is reported as
+// kTimedOut (stopped calls do not prove the goal unreachable).
 // Costs-to-come are TRUE costs (sums of Edge::cost); SegCost only ranks the
 // candidate parents, so an estimated SegCost (a network) is fine.
 // No rewiring: a node's parent never changes, so its cost is final when it is

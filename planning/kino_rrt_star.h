@@ -21,15 +21,20 @@
 //       children's edges stay attached); if valid, q's parent becomes x_new
 //       and the cost decrease propagates through q's subtree
 //   goal: a special leaf at the goal target (goal_region.h). Whenever the
-//       tree changed, the nodes within r of the goal are ranked by cost + SegCost to the goal (partial, or full
-//       for a full goal state) and the best that improves the goal's cost and
+//       tree changed, the nodes within r of the goal are ranked by cost +
+//       SegCost to the goal (partial, or full for a full goal state) and the
+//       best that improves the goal's cost and
 //       has a valid edge becomes its parent; rewiring lowers the goal's cost
 //       through the subtree propagation.
 // Costs-to-come are true edge costs. Rewiring needs an exact full-state
 // steering: a steering without supports_full() is refused (kInvalidInput).
-// Termination: max_iterations samples, or the time limit, whichever first;
-// the best solution so far is returned (kSolved), else kNoSolution /
-// kTimedOut.
+// Termination: max_iterations samples, or the time limit, whichever first
+// (checked before every iteration; the steering's stop request, planner.h,
+// ends a long steer call at the same deadline); the best solution so far is
+// returned (kSolved), else kNoSolution / kTimedOut.
+// In the code (kino_rrt_star.cc) one iteration is RrtSearch's NearSet,
+// ChooseParent, Rewire and ImproveGoal, built on connect.h (TryConnect,
+// ParentRanking) and connection_radius.h (ConnectionRadiusRule).
 #ifndef KINOPLAN_PLANNING_KINO_RRT_STAR_H_
 #define KINOPLAN_PLANNING_KINO_RRT_STAR_H_
 

@@ -63,7 +63,7 @@ struct PlannerStats {
   int64_t segcost_evaluations = 0;  // single SegCost values (a batch of k counts k)
   int64_t segcost_batches = 0;      // SegCostPartialBatch calls
   int64_t steer_calls = 0;          // SteerPartial + SteerFull calls
-  int64_t steer_failures = 0;       // steering returned false
+  int64_t steer_failures = 0;       // steering returned false (also: stopped at the time limit)
   int64_t steer_rejected_error = 0; // ended farther than the tolerance from the target
   int64_t neighbor_queries = 0;     // radius / nearest queries
   int64_t edge_checks = 0;          // edges checked for collision and bounds
