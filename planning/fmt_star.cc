@@ -22,7 +22,7 @@ namespace {
 
 using internal::Deadline;
 
-// One FMT* search over a drawn sample set (Janson et al., Algorithm 1):
+// One FMT* search over a drawn sample set (Janson et al.'s loop, header):
 // V_unvisited / V_open / V_closed as the per-sample status, the open heap,
 // the tree, and the paper's lines as the steps below.
 class FmtSearch {
