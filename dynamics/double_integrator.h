@@ -10,6 +10,7 @@
 // linear in time on [0, h], u(t) = u0 + (u1 - u0) t / h, the flow is exact:
 //   v(h) = v0 + h (u0 + u1) / 2
 //   p(h) = p0 + h v0 + h^2 (2 u0 + u1) / 6.
+// f is linear: its second derivatives (System::WeightedHessian) are zero.
 // Bounds: velocity components in [vlo, vhi] when given, controls likewise.
 #ifndef KINOPLAN_DYNAMICS_DOUBLE_INTEGRATOR_H_
 #define KINOPLAN_DYNAMICS_DOUBLE_INTEGRATOR_H_
@@ -69,6 +70,7 @@ class DoubleIntegrator final : public System {
     A->template block<D, D>(0, D).setIdentity();
     B->template block<D, D>(D, 0).setIdentity();
   }
+  bool DoHasSecondDerivatives() const override { return true; }  // H = 0
 };
 
 using DoubleIntegrator2D = DoubleIntegrator<2>;

@@ -38,6 +38,13 @@ void KinematicCar::DoJacobians(const StateVector& x, const ControlVector&,
   (*B)(kV, kAccel) = 1.0;
 }
 
+void KinematicCar::DoWeightedHessian(const StateVector& x, const ControlVector&,
+                                     const StateVector& mu, PointHessian* H) const {
+  const double c = std::cos(x[kTheta]), s = std::sin(x[kTheta]);
+  (*H)(kTheta, kTheta) = -x[kV] * (mu[kX] * c + mu[kY] * s);
+  (*H)(kTheta, kV) = (*H)(kV, kTheta) = -mu[kX] * s + mu[kY] * c;
+}
+
 void KinematicCar::DoCanonicalize(StateVector* x) const {
   (*x)[kTheta] = WrapAngle((*x)[kTheta]);
 }

@@ -5,6 +5,9 @@
 //   KinematicCar car;   // default bounds |v| <= 2, |omega| <= 2, |a| <= 2
 //   KinematicCar::State xdot = KinematicCar::F(x, u);
 //
+// Second derivatives (System::WeightedHessian), with weights mu:
+//   H(th, th) = -v (mu_x cos th + mu_y sin th),
+//   H(th, v) = H(v, th) = -mu_x sin th + mu_y cos th, every other entry 0.
 // theta is unbounded along a trajectory; Canonicalize() wraps it to [-pi, pi).
 #ifndef KINOPLAN_DYNAMICS_KINEMATIC_CAR_H_
 #define KINOPLAN_DYNAMICS_KINEMATIC_CAR_H_
@@ -46,6 +49,9 @@ class KinematicCar final : public System {
   void DoJacobians(const StateVector& x, const ControlVector& u, StateJacobian* A,
                    ControlJacobian* B) const override;
   void DoCanonicalize(StateVector* x) const override;
+  bool DoHasSecondDerivatives() const override { return true; }
+  void DoWeightedHessian(const StateVector& x, const ControlVector& u, const StateVector& mu,
+                         PointHessian* H) const override;
 };
 
 }  // namespace kinoplan

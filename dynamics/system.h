@@ -7,6 +7,10 @@
 //   StateJacobian A; ControlJacobian B;
 //   car.Jacobians(x, u, &A, &B);            // A = df/dx, B = df/du
 //   Eigen::Vector2d p = car.Position(x);    // the partial state
+//   if (car.has_second_derivatives()) {     // optional capability
+//     PointHessian H;
+//     car.WeightedHessian(x, u, mu, &H);    // sum_i mu_i d2 f_i / d(x, u)2
+//   }
 //
 // The *partial state* is the part of the state the planners sample and the
 // PFF steering fixes at the end of an edge: the position in the 2-D
@@ -74,6 +78,23 @@ class System {
     DoJacobians(x, u, A, B);
   }
 
+  // Optional capability: the second derivatives of f, for optimisers that
+  // use an exact Hessian (the Ipopt collocation). A model that provides them
+  // overrides DoHasSecondDerivatives (true) and DoWeightedHessian; its tests
+  // check them against central differences of Jacobians.
+  bool has_second_derivatives() const { return DoHasSecondDerivatives(); }
+  // H(x, u; mu) = sum_i mu_i d^2 f_i / d(x, u)^2 over the stacked (x, u):
+  // symmetric, (n + m) x (n + m), resized and overwritten. Only when
+  // has_second_derivatives() (checked).
+  void WeightedHessian(const StateVector& x, const ControlVector& u, const StateVector& mu,
+                       PointHessian* H) const {
+    CheckDims(x, u);
+    KINOPLAN_CHECK(mu.size() == state_dim_ && H != nullptr);
+    KINOPLAN_CHECK(has_second_derivatives()) << name_ << " has no second derivatives";
+    H->setZero(state_dim_ + control_dim_, state_dim_ + control_dim_);
+    DoWeightedHessian(x, u, mu, H);
+  }
+
   // The same state in canonical form (e.g. headings wrapped to [-pi, pi)).
   // Identity for systems without angles.
   StateVector Canonicalize(const StateVector& x) const {
@@ -105,6 +126,10 @@ class System {
   virtual void DoJacobians(const StateVector& x, const ControlVector& u,
                            StateJacobian* A, ControlJacobian* B) const = 0;
   virtual void DoCanonicalize(StateVector* /*x*/) const {}
+  virtual bool DoHasSecondDerivatives() const { return false; }
+  // H comes zeroed and sized; add the non-zeros.
+  virtual void DoWeightedHessian(const StateVector& /*x*/, const ControlVector& /*u*/,
+                                 const StateVector& /*mu*/, PointHessian* /*H*/) const {}
 
   std::string name_;
   int state_dim_;

@@ -69,6 +69,55 @@ TEST_P(SystemContractTest, JacobiansMatchCentralDifferences) {
   }
 }
 
+// The optional second derivatives: d/dz (mu' J(z)) by central differences
+// of the analytic Jacobians, z = (x, u).
+TEST_P(SystemContractTest, SecondDerivativesMatchDifferencesOfJacobians) {
+  auto sys = Make();
+  ASSERT_TRUE(sys->has_second_derivatives()) << sys->name();
+  const int n = sys->state_dim(), m = sys->control_dim();
+  std::mt19937 rng(9);
+  const double h = 1e-6;
+  const auto weighted_jacobian = [&](const StateVector& x, const ControlVector& u,
+                                     const StateVector& mu) {
+    StateJacobian A;
+    ControlJacobian B;
+    sys->Jacobians(x, u, &A, &B);
+    Eigen::VectorXd g(n + m);
+    g.head(n) = A.transpose() * mu;
+    g.tail(m) = B.transpose() * mu;
+    return g;
+  };
+  double largest = 0.0;
+  for (int trial = 0; trial < 50; ++trial) {
+    const StateVector x = RandomState(*sys, &rng), mu = RandomState(*sys, &rng);
+    const ControlVector u = RandomControl(*sys, &rng);
+    PointHessian H;
+    sys->WeightedHessian(x, u, mu, &H);
+    ASSERT_EQ(H.rows(), n + m);
+    ASSERT_EQ(H.cols(), n + m);
+    PointHessian fd(n + m, n + m);
+    for (int j = 0; j < n + m; ++j) {
+      StateVector xp = x, xm = x;
+      ControlVector up = u, um = u;
+      if (j < n) {
+        xp[j] += h;
+        xm[j] -= h;
+      } else {
+        up[j - n] += h;
+        um[j - n] -= h;
+      }
+      fd.col(j) = (weighted_jacobian(xp, up, mu) - weighted_jacobian(xm, um, mu)) / (2 * h);
+    }
+    EXPECT_LT((H - fd).cwiseAbs().maxCoeff(), 1e-7) << sys->name() << "\n" << H << "\n" << fd;
+    EXPECT_LT((H - H.transpose()).cwiseAbs().maxCoeff(), 1e-15);
+    largest = std::max(largest, H.cwiseAbs().maxCoeff());
+  }
+  // The car's are not trivially zero (the DI's are: f is linear).
+  if (sys->name() == "kinematic_car") {
+    EXPECT_GT(largest, 0.5);
+  }
+}
+
 TEST_P(SystemContractTest, Rk4GlobalErrorShrinks16xWhenTheStepHalves) {
   auto sys = Make();
   std::mt19937 rng(11);

@@ -24,6 +24,11 @@ using StateJacobian = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic,
                                     Eigen::ColMajor, kMaxStateDim, kMaxStateDim>;
 using ControlJacobian = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic,
                                       Eigen::ColMajor, kMaxStateDim, kMaxControlDim>;
+// A symmetric matrix over the stacked (x, u) of one point ((n + m) x (n + m)),
+// e.g. System::WeightedHessian.
+inline constexpr int kMaxPointDim = kMaxStateDim + kMaxControlDim;
+using PointHessian = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor,
+                                   kMaxPointDim, kMaxPointDim>;
 
 }  // namespace kinoplan
 

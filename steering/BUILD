@@ -139,31 +139,6 @@ cc_test(
 )
 
 # --- Ipopt collocation (owner: ipopt). The only steering target linking Ipopt.
-# Second derivatives of the known models' dynamics (for the exact Hessian).
-cc_library(
-    name = "ipopt_second_derivatives",
-    srcs = ["ipopt_second_derivatives.cc"],
-    hdrs = ["ipopt_second_derivatives.h"],
-    deps = [
-        "//dynamics:double_integrator",
-        "//dynamics:kinematic_car",
-        "//dynamics:system",
-        "//dynamics:types",
-        "//third_party:eigen",
-    ],
-)
-
-cc_test(
-    name = "ipopt_second_derivatives_test",
-    srcs = ["ipopt_second_derivatives_test.cc"],
-    deps = [
-        ":ipopt_second_derivatives",
-        "//dynamics:double_integrator",
-        "//dynamics:kinematic_car",
-        "//third_party:gtest_main",
-    ],
-)
-
 # Hermite-Simpson direct collocation, free final time, solved with Ipopt.
 cc_library(
     name = "ipopt_collocation",
@@ -174,7 +149,6 @@ cc_library(
     ],
     hdrs = ["ipopt_collocation.h"],
     deps = [
-        ":ipopt_second_derivatives",
         "//base:check",
         "//dynamics:kinematic_car",
         "//dynamics:running_cost",
@@ -196,7 +170,6 @@ cc_test(
     ],
     deps = [
         ":ipopt_collocation",
-        ":ipopt_second_derivatives",
         "//dynamics:double_integrator",
         "//dynamics:integrator",
         "//dynamics:kinematic_car",

@@ -13,7 +13,6 @@
 #include "base/check.h"
 #include "dynamics/kinematic_car.h"
 #include "steering/ipopt_collocation_internal.h"
-#include "steering/ipopt_second_derivatives.h"
 
 namespace kinoplan {
 
@@ -34,6 +33,15 @@ absl::Status IpoptCollocationOptions::Validate() const {
   if (samples_per_interval < 1 || samples_per_interval > 1000) {
     return bad(absl::StrCat("samples_per_interval = ", samples_per_interval, " must be in [1, 1000]"));
   }
+  if (!(max_sample_spacing > 0)) {
+    return bad(absl::StrCat("max_sample_spacing = ", max_sample_spacing, " must be > 0"));
+  }
+  if (!(mu_init > 0) || !std::isfinite(mu_init)) {
+    return bad(absl::StrCat("mu_init = ", mu_init, " must be finite and > 0"));
+  }
+  if (!(bound_push > 0) || !(bound_push <= 0.5)) {
+    return bad(absl::StrCat("bound_push = ", bound_push, " must be in (0, 0.5]"));
+  }
   if (!(resimulation_max_step > 0)) {
     return bad(absl::StrCat("resimulation_max_step = ", resimulation_max_step, " must be > 0"));
   }
@@ -53,6 +61,7 @@ const char* CollocationStatusName(CollocationStatus status) {
     case CollocationStatus::kSolverFailed: return "solver_failed";
     case CollocationStatus::kEndErrorTooLarge: return "end_error_too_large";
     case CollocationStatus::kBoundsViolated: return "bounds_violated";
+    case CollocationStatus::kStopped: return "stopped";
   }
   return "unknown";
 }
@@ -62,6 +71,7 @@ std::string CollocationResult::FailureReason() const {
     case CollocationStatus::kSolved: return "solved";
     case CollocationStatus::kEndErrorTooLarge: return "end_error";
     case CollocationStatus::kBoundsViolated: return "bounds";
+    case CollocationStatus::kStopped: return "stopped";
     case CollocationStatus::kSolverFailed:
       return attempts.empty() ? "ipopt:no_attempt" : "ipopt:" + attempts.front().ipopt_status;
   }
@@ -98,8 +108,8 @@ class IpoptCollocationImpl {
       : system_(system),
         cost_(std::move(cost)),
         options_(options),
-        d2f_(options.exact_hessian ? MakeSecondDerivatives(system) : nullptr),
-        tr_(system_, cost_, options_.intervals, d2f_.get()),
+        exact_(options.exact_hessian && system.has_second_derivatives()),
+        tr_(system_, cost_, options_.intervals, exact_),
         app_(IpoptApplicationFactory()) {
     Ipopt::SmartPtr<Ipopt::OptionsList> o = app_->Options();
     o->SetStringValue("sb", "yes");  // no banner (print_level 0 alone keeps it)
@@ -107,8 +117,11 @@ class IpoptCollocationImpl {
     o->SetNumericValue("tol", options_.tolerance);
     o->SetIntegerValue("max_iter", options_.max_iterations);
     o->SetNumericValue("max_cpu_time", options_.max_cpu_seconds);
-    o->SetStringValue("hessian_approximation", d2f_ ? "exact" : "limited-memory");
-        // "" skips the options file: an ipopt.opt in the working directory
+    o->SetStringValue("hessian_approximation", exact_ ? "exact" : "limited-memory");
+    o->SetNumericValue("mu_init", options_.mu_init);
+    o->SetNumericValue("bound_push", options_.bound_push);
+    o->SetNumericValue("bound_frac", options_.bound_push);
+    // "" skips the options file: an ipopt.opt in the working directory
     // would otherwise override these settings.
     const Ipopt::ApplicationReturnStatus s = app_->Initialize("");
     KINOPLAN_CHECK(s == Ipopt::Solve_Succeeded) << "Ipopt initialisation failed: " << s;
@@ -117,7 +130,13 @@ class IpoptCollocationImpl {
   const System& system() const { return system_; }
   const RunningCost& cost() const { return cost_; }
   const IpoptCollocationOptions& options() const { return options_; }
-  bool exact_hessian() const { return d2f_ != nullptr; }
+  bool exact_hessian() const { return exact_; }
+  void set_stop_request(std::function<bool()> stop) { stop_ = std::move(stop); }
+  bool stopped() const { return stop_ && stop_(); }
+
+  int Intervals(const CollocationProblem& p) const {
+    return p.intervals > 0 ? p.intervals : options_.intervals;
+  }
 
   absl::Status ValidateProblem(const CollocationProblem& p) const {
     const int n = system_.state_dim();
@@ -133,7 +152,27 @@ class IpoptCollocationImpl {
       return absl::InvalidArgumentError("collocation problem: initial_state is outside the "
                                         "system's state bounds");
     }
-    if (p.terminal_indices.empty()) {
+    if (p.intervals != 0 && (p.intervals < 2 || p.intervals > 10000)) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "collocation problem: intervals = ", p.intervals, " must be 0 or in [2, 10000]"));
+    }
+    for (const PathConstraint* c : p.path_constraints) {
+      if (c == nullptr || c->num_rows() < 1 ||
+          static_cast<int>(c->variables().size()) > kMaxPointDim) {
+        return absl::InvalidArgumentError(
+            "collocation problem: a path constraint is null, has no rows or too many variables");
+      }
+      for (size_t j = 0; j < c->variables().size(); ++j) {
+        const int v = c->variables()[j];
+        if (v < 0 || v >= n + system_.control_dim() ||
+            (j > 0 && v <= c->variables()[j - 1])) {
+          return absl::InvalidArgumentError(
+              "collocation problem: path constraint variables must be sorted, distinct, in "
+              "[0, n + m)");
+        }
+      }
+    }
+    if (p.terminal_indices.empty() && p.path_constraints.empty()) {
       return absl::InvalidArgumentError("collocation problem: no terminal_indices");
     }
     for (size_t j = 0; j < p.terminal_indices.size(); ++j) {
@@ -167,16 +206,36 @@ class IpoptCollocationImpl {
   absl::StatusOr<CollocationResult> Solve(const CollocationProblem& p,
                                           const std::vector<CollocationGuess>* user_guesses) {
     if (absl::Status s = ValidateProblem(p); !s.ok()) return s;
+    const int N = Intervals(p);
     const std::vector<CollocationGuess> guesses =
         user_guesses != nullptr ? *user_guesses : DefaultGuesses(p);
     for (const CollocationGuess& g : guesses) {
-      if (static_cast<int>(g.x.size()) != options_.intervals + 1 ||
-          static_cast<int>(g.u.size()) != options_.intervals + 1 || !(g.tf > 0)) {
+      if (static_cast<int>(g.x.size()) != N + 1 || static_cast<int>(g.u.size()) != N + 1 ||
+          !(g.xm.empty() || static_cast<int>(g.xm.size()) == N) || !(g.tf > 0) ||
+          !std::isfinite(g.tf)) {
         return absl::InvalidArgumentError(absl::StrCat(
-            "collocation guess '", g.name, "': needs ", options_.intervals + 1,
-            " knot states and controls and tf > 0"));
+            "collocation guess '", g.name, "': needs ", N + 1,
+            " knot states and controls (and none or ", N, " midpoint states) and a finite tf > 0"));
+      }
+      const auto sized_finite = [](const auto& vs, int dim) {
+        return std::all_of(vs.begin(), vs.end(), [dim](const auto& v) {
+          return v.size() == dim && v.allFinite();
+        });
+      };
+      if (!sized_finite(g.x, system_.state_dim()) || !sized_finite(g.xm, system_.state_dim()) ||
+          !sized_finite(g.u, system_.control_dim())) {
+        return absl::InvalidArgumentError(absl::StrCat(
+            "collocation guess '", g.name, "': states / controls of the wrong size or not finite"));
       }
     }
+    // The transcription of this solve: the solver's own unless the mesh or
+    // the path constraints differ.
+    std::unique_ptr<HermiteSimpsonTranscription> custom;
+    if (N != options_.intervals || !p.path_constraints.empty()) {
+      custom = std::make_unique<HermiteSimpsonTranscription>(system_, cost_, N, exact_,
+                                                             p.path_constraints);
+    }
+    active_ = custom ? custom.get() : &tr_;
     CollocationResult result;
     Trajectory best_traj;
     int best = -1;
@@ -186,9 +245,14 @@ class IpoptCollocationImpl {
       return a.accepted ? 0 : a.converged ? 1 : 2;
     };
     std::vector<CollocationGuess> tried;  // tried[i] produced attempts[i]
+    std::vector<double> best_z;
+    bool stopped_now = false;
     const auto attempt = [&](const CollocationGuess& g, double margin) {
+      if (stopped_now || (stopped_now = stopped())) return;
       Trajectory traj;
-      result.attempts.push_back(SolveOne(p, g, margin, &traj));
+      std::vector<double> z;
+      result.attempts.push_back(SolveOne(p, g, margin, &traj, &z));
+      if (result.attempts.back().ipopt_status == "User_Requested_Stop") stopped_now = true;
       tried.push_back(g);
       const int i = static_cast<int>(result.attempts.size()) - 1;
       const CollocationAttempt& a = result.attempts.back();
@@ -198,6 +262,7 @@ class IpoptCollocationImpl {
       if (better) {
         best = i;
         best_traj = std::move(traj);
+        best_z = std::move(z);
       }
     };
     const auto accepted = [&] { return best >= 0 && result.attempts[best].accepted; };
@@ -217,12 +282,13 @@ class IpoptCollocationImpl {
       if (c < 0 || result.attempts[c].accepted) return;
       const CollocationGuess g = tried[c];
       double margin = 0.0, excursion = result.attempts[c].bound_violation;
-      for (int round = 0; round < options_.max_backoffs; ++round) {
+      for (int round = 0; round < options_.max_backoffs && !stopped_now; ++round) {
         margin += 2.0 * excursion;
         if (!std::isfinite(margin)) return;
         CollocationGuess backed = g;
         backed.name = absl::StrCat(g.name, "+backoff", round + 1);
         attempt(backed, margin);
+        if (stopped_now) return;
         const CollocationAttempt& last = result.attempts.back();
         if (last.accepted || !last.converged) return;
         excursion = last.bound_violation;
@@ -249,8 +315,17 @@ class IpoptCollocationImpl {
       }
       backoff();
     }
+    if (stopped_now) {
+      active_ = &tr_;
+      result = CollocationResult{};
+      result.status = CollocationStatus::kStopped;
+      result.message = "stopped on request";
+      return result;
+    }
     KINOPLAN_CHECK(best >= 0);
     const CollocationAttempt& a = result.attempts[best];
+    if (!best_z.empty()) result.knots = active_->ToGuess(best_z.data(), a.guess);
+    active_ = &tr_;
     result.trajectory = std::move(best_traj);
     result.cost = a.cost;
     result.tf = result.trajectory.empty() ? 0.0 : result.trajectory.t.back();
@@ -302,7 +377,7 @@ class IpoptCollocationImpl {
   // The straight line in the state: terminal components interpolate to
   // their targets, the others stay at x0; zero controls (clamped).
   CollocationGuess LineGuess(const CollocationProblem& p, std::string name, double tf) const {
-    const int N = options_.intervals;
+    const int N = Intervals(p);
     CollocationGuess g;
     g.name = std::move(name);
     g.tf = tf;
@@ -320,7 +395,7 @@ class IpoptCollocationImpl {
   CollocationGuess CarGuess(const CollocationProblem& p, bool reverse) const {
     constexpr int X = KinematicCar::kX, Y = KinematicCar::kY, TH = KinematicCar::kTheta,
                   V = KinematicCar::kV;
-    const int N = options_.intervals;
+    const int N = Intervals(p);
     const Bounds& b = system_.bounds();
     const StateVector& x0 = p.initial_state;
     const double dx = p.terminal_state[X] - x0[X], dy = p.terminal_state[Y] - x0[Y];
@@ -364,7 +439,7 @@ class IpoptCollocationImpl {
   CollocationGuess CarBrakeGuess(const CollocationProblem& p, bool reverse) const {
     constexpr int X = KinematicCar::kX, Y = KinematicCar::kY, TH = KinematicCar::kTheta,
                   V = KinematicCar::kV;
-    const int N = options_.intervals;
+    const int N = Intervals(p);
     const Bounds& b = system_.bounds();
     const StateVector& x0 = p.initial_state;
     const double a_max = std::isfinite(b.control_upper[KinematicCar::kAccel])
@@ -424,7 +499,7 @@ class IpoptCollocationImpl {
     const double tf = options_.tf_min + unit(*rng) * (tf_hi - options_.tf_min);
     CollocationGuess g = LineGuess(p, absl::StrCat("random", r), tf);
     const Bounds& b = system_.bounds();
-    const int N = options_.intervals;
+    const int N = Intervals(p);
     const auto draw = [&](double lo, double hi, double center, double spread) {
       lo = std::isfinite(lo) ? lo : center - spread;
       hi = std::isfinite(hi) ? hi : center + spread;
@@ -448,17 +523,18 @@ class IpoptCollocationImpl {
   }
 
   CollocationAttempt SolveOne(const CollocationProblem& p, const CollocationGuess& g,
-                              double state_margin, Trajectory* traj) {
-    const int nv = tr_.num_variables();
+                              double state_margin, Trajectory* traj, std::vector<double>* z) {
+    const HermiteSimpsonTranscription& tr = *active_;
+    const int nv = tr.num_variables();
     std::vector<double> lower(nv), upper(nv), start(nv);
-    tr_.VariableBounds(p, options_.tf_min, options_.tf_max, state_margin, lower.data(),
-                       upper.data());
-    tr_.Pack(g, start.data());
+    tr.VariableBounds(p, options_.tf_min, options_.tf_max, state_margin, lower.data(),
+                      upper.data());
+    tr.Pack(g, start.data());
     for (int i = 0; i < nv; ++i) start[i] = std::clamp(start[i], lower[i], upper[i]);
     // A fresh TNLP and OptimizeTNLP every time (not ReOptimizeTNLP, which
     // carries state such as MUMPS's pivot tolerance from one solve to the
     // next): a solve's result depends on its problem and guess only.
-    Ipopt::SmartPtr<CollocationNlp> nlp = new CollocationNlp(tr_);
+    Ipopt::SmartPtr<CollocationNlp> nlp = new CollocationNlp(tr, stop_);
     nlp->Reset(lower, upper, start);
     const Ipopt::ApplicationReturnStatus status = app_->OptimizeTNLP(nlp);
     CollocationAttempt a;
@@ -472,6 +548,7 @@ class IpoptCollocationImpl {
     }
     a.objective = nlp->objective();
     if (static_cast<int>(nlp->solution().size()) != nv) return a;
+    *z = nlp->solution();
     Resimulated(p, nlp->solution().data(), traj, &a);
     a.accepted = a.converged && a.end_error <= options_.max_end_error &&
                  a.bound_violation <= options_.bound_tolerance;
@@ -482,16 +559,23 @@ class IpoptCollocationImpl {
   // samples_per_interval times per interval, with re-integrated states.
   void Resimulated(const CollocationProblem& p, const double* z, Trajectory* traj,
                    CollocationAttempt* a) const {
-    const int N = options_.intervals, S = options_.samples_per_interval, m = tr_.m();
-    const double tf = z[tr_.tf_index()], h = tf / N;
+    const HermiteSimpsonTranscription& tr = *active_;
+    const int N = tr.intervals(), m = tr.m();
+    const double tf = z[tr.tf_index()], h = tf / N;
+    // At least samples_per_interval, and enough to keep samples at most
+    // max_sample_spacing apart (1e-9: h an exact multiple stays one count).
+    const int S = std::max(options_.samples_per_interval,
+                           std::isfinite(options_.max_sample_spacing)
+                               ? static_cast<int>(std::ceil(h / options_.max_sample_spacing - 1e-9))
+                               : 1);
     traj->clear();
     for (int k = 0; k <= N; ++k) {
-      const ControlVector uk = Eigen::Map<const Eigen::VectorXd>(z + tr_.u_index(k), m);
+      const ControlVector uk = Eigen::Map<const Eigen::VectorXd>(z + tr.u_index(k), m);
       if (k == N) {
         traj->Append(tf, p.initial_state, uk);
         break;
       }
-      const ControlVector uk1 = Eigen::Map<const Eigen::VectorXd>(z + tr_.u_index(k + 1), m);
+      const ControlVector uk1 = Eigen::Map<const Eigen::VectorXd>(z + tr.u_index(k + 1), m);
       for (int s = 0; s < S; ++s) {
         const double frac = static_cast<double>(s) / S;
         traj->Append((k + frac) * h, p.initial_state, uk + frac * (uk1 - uk));
@@ -519,8 +603,10 @@ class IpoptCollocationImpl {
   const System& system_;
   RunningCost cost_;
   IpoptCollocationOptions options_;
-  std::unique_ptr<DynamicsSecondDerivatives> d2f_;
+  bool exact_;
   HermiteSimpsonTranscription tr_;
+  const HermiteSimpsonTranscription* active_ = &tr_;  // the running solve's
+  std::function<bool()> stop_;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
 };
 
@@ -546,6 +632,10 @@ absl::StatusOr<CollocationResult> IpoptCollocation::SolveFrom(
     const CollocationProblem& problem, const std::vector<CollocationGuess>& guesses) {
   if (guesses.empty()) return absl::InvalidArgumentError("SolveFrom: no guesses");
   return impl_->Solve(problem, &guesses);
+}
+
+void IpoptCollocation::set_stop_request(std::function<bool()> stop) {
+  impl_->set_stop_request(std::move(stop));
 }
 
 std::vector<CollocationGuess> IpoptCollocation::DefaultGuesses(

@@ -13,8 +13,23 @@
 //   minimise  J = integral_0^tf (w_t + u' R u) dt      over u(.), tf in [tf_min, tf_max]
 //   s.t.      dx/dt = f(x, u),  x(0) = x0,  x_i(tf) = target_i for i in terminal_indices,
 //             state_lower <= x <= state_upper, control_lower <= u <= control_upper
+//             lower_c <= g_c(x(t), u(t)) <= upper_c at the collocation points
 // (the bounds are the system's bounds()). PFF: terminal_indices = the
 // position (the heading and speed at tf are free); full TPBVP: every index.
+//
+// ## Extension points (per solve, in CollocationProblem)
+//  - `intervals`: the mesh size N of this solve (0: the options' N).
+//  - `path_constraints`: constraints g_c(x, u) in bounds, imposed at every
+//    collocation point, i.e. the N + 1 knots and the N interval midpoints (as
+//    Drake's AddConstraintToAllKnotPoints, plus the midpoints Hermite-Simpson
+//    has), or at the points a constraint selects (ImposedAt: e.g. the last
+//    knot only, for a goal region). Each brings its exact Jacobian and its
+//    multiplier-weighted Hessian, so the exact Hessian stays exact.
+//  - a warm start: SolveFrom(problem, {guess}) with the guess's knots (and,
+//    optionally, midpoint states), e.g. CollocationResult::knots of an
+//    earlier solve or a resampled trajectory.
+// Without them a solve is exactly what it was before they existed (same
+// Jacobian and Hessian structure, same Ipopt iterates).
 //
 // ## Transcription: Hermite-Simpson (separated form) with a first-order-hold control
 // N intervals of h = tf / N; knots t_k = k h. Decision vector, in order:
@@ -33,12 +48,14 @@
 // the bounds apply to every x_k, xm_k and u_k (a linear control between
 // bounded knots stays bounded). Constraint Jacobian: exact and sparse (each
 // interval's rows touch its own x_k..u_{k+1} and tf), from
-// System::Jacobians. Lagrangian Hessian: exact from the models' second
-// derivatives (ipopt_second_derivatives.h), else Ipopt's L-BFGS.
+// System::Jacobians. Lagrangian Hessian: exact from the model's second
+// derivatives (System::WeightedHessian, an optional capability), else
+// Ipopt's L-BFGS.
 //
 // ## What is returned
 // The knot controls define the control for all t (first-order hold). The
 // returned Trajectory samples it `samples_per_interval` times per interval
+// (more when needed to keep samples at most max_sample_spacing apart)
 // (the convention's linear interpolation reproduces it exactly), and its
 // states are NOT the collocation iterates: they are re-integrated from x0
 // with RK4 of step <= resimulation_max_step under that control. `end_error`
@@ -70,12 +87,20 @@
 // tightened by twice the excursion (cumulative, up to max_backoffs times),
 // and the result competes with the other attempts.
 //
+// ## Stopping
+// set_stop_request(f): f is polled once per Ipopt iteration (Ipopt's
+// intermediate callback); when it returns true the running solve ends
+// (User_Requested_Stop), no further guess is tried and the result is
+// kStopped.
+//
 // Not thread-safe, and not usable from two threads even with two instances:
 // Ipopt 3.11's MUMPS is not thread-safe. Parallelise with processes.
 #ifndef KINOPLAN_STEERING_IPOPT_COLLOCATION_H_
 #define KINOPLAN_STEERING_IPOPT_COLLOCATION_H_
 
 #include <cstdint>
+#include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -99,7 +124,9 @@ struct IpoptCollocationOptions {
                                         // the terminal components, e.g. metres for PFF)
   double bound_tolerance = 1e-4;        // accepted excursion of re-integrated states
                                         // beyond the state bounds (between samples)
-  int samples_per_interval = 4;         // returned samples per interval (>= 1)
+  int samples_per_interval = 4;         // returned samples per interval (>= 1), at least
+  double max_sample_spacing =           // ... as many as keep samples this close [s] (> 0)
+      std::numeric_limits<double>::infinity();
   double resimulation_max_step = 0.002; // RK4 step bound of the re-integration [s]
   bool exact_hessian = true;            // false: Ipopt's L-BFGS (5-8x slower here)
   double tolerance = 1e-9;              // Ipopt `tol`
@@ -110,15 +137,50 @@ struct IpoptCollocationOptions {
   int random_guesses = 4;               // fallback guesses when no default guess succeeds
   uint64_t seed = 1;                    // of the fallback guesses (fresh per Solve)
   int print_level = 0;                  // Ipopt `print_level` (0: silent)
+  double mu_init = 0.1;                 // Ipopt `mu_init` (its default; a warm start
+                                        // near the optimum wants less, e.g. 1e-4)
+  double bound_push = 0.01;             // Ipopt `bound_push` and `bound_frac` (defaults)
 
   absl::Status Validate() const;
 };
 
-// x(0) = initial_state; x_i(tf) = terminal_state[i] for i in terminal_indices.
+// lower <= g(x, u) <= upper (num_rows() rows) at collocation points. The
+// points of a mesh of N intervals are numbered in time order, 0 .. 2N:
+// point 2k is knot k (t = k h, state x_k, control u_k), point 2k + 1 the
+// midpoint of interval k (t = (k + 1/2) h, state xm_k, control
+// (u_k + u_{k+1}) / 2). g sees only the entries of the stacked z = (x, u)
+// listed in variables() (e.g. the position), as v = (z[variables()[0]], ...).
+// Implementations must be deterministic and side-effect free; Ipopt calls
+// them many times per iteration.
+class PathConstraint {
+ public:
+  virtual ~PathConstraint() = default;
+  virtual int num_rows() const = 0;  // >= 1
+  // Sorted, distinct, in [0, n + m). At most kMaxPointDim.
+  virtual const std::vector<int>& variables() const = 0;
+  // Whether the constraint holds at `point` (of num_points = 2N + 1).
+  virtual bool ImposedAt(int /*point*/, int /*num_points*/) const { return true; }
+  // Bounds at `point` (num_rows each; +-inf for none).
+  virtual void Bounds(int point, double* lower, double* upper) const = 0;
+  // g (num_rows values).
+  virtual void Evaluate(int point, const double* v, double* g) const = 0;
+  // dg/dv, row-major num_rows x V (V = variables().size()).
+  virtual void Jacobian(int point, const double* v, double* jacobian) const = 0;
+  // sum_r w[r] d^2 g_r / dv^2, row-major V x V, symmetric, overwritten.
+  virtual void WeightedHessian(int point, const double* v, const double* w,
+                               double* hessian) const = 0;
+};
+
+// x(0) = initial_state; x_i(tf) = terminal_state[i] for i in terminal_indices;
+// the path constraints at the collocation points.
 struct CollocationProblem {
   StateVector initial_state;
-  std::vector<int> terminal_indices;  // sorted, distinct, in [0, n)
+  std::vector<int> terminal_indices;  // sorted, distinct, in [0, n); empty only
+                                      // with path constraints (e.g. a goal region)
   StateVector terminal_state;         // size n; only terminal_indices are used
+  int intervals = 0;                  // N of this solve, in [2, 10000]; 0: options.intervals
+  // Not owned; must outlive the solve. Their rows follow the dynamics rows.
+  std::vector<const PathConstraint*> path_constraints;
 
   // PFF: the end position is `goal`, everything else at tf is free.
   static CollocationProblem Partial(const System& system, const StateVector& from,
@@ -128,13 +190,15 @@ struct CollocationProblem {
                                  const StateVector& to);
 };
 
-// A starting point for the solver: the knot states and controls (N + 1 each)
-// and the final time. Midpoint states are taken as the knot averages.
+// A starting point for the solver: the knot states and controls (N + 1 each),
+// optionally the midpoint states (N; empty: the knot averages) and the final
+// time.
 struct CollocationGuess {
   std::string name;  // "forward", "reverse", "line", "random3", ...
   double tf = 1.0;
   std::vector<StateVector> x;
   std::vector<ControlVector> u;
+  std::vector<StateVector> xm;
 };
 
 enum class CollocationStatus {
@@ -142,6 +206,7 @@ enum class CollocationStatus {
   kSolverFailed,      // Ipopt did not converge for any guess
   kEndErrorTooLarge,  // converged, but the re-integrated end error is too large
   kBoundsViolated,    // converged, but the re-integrated states leave the bounds
+  kStopped,           // the stop request was set (see set_stop_request)
 };
 const char* CollocationStatusName(CollocationStatus status);
 
@@ -166,11 +231,12 @@ struct CollocationResult {
   double tf = 0.0;
   double end_error = 0.0;    // |x_T(tf) - target_T| of `trajectory`
   std::string guess;         // name of the winning guess
+  CollocationGuess knots;    // the winning attempt's collocation variables (a warm start)
   std::vector<CollocationAttempt> attempts;
 
   bool ok() const { return status == CollocationStatus::kSolved; }
   // A short key for counting failures: "solved", "ipopt:<status>",
-  // "end_error", "bounds".
+  // "end_error", "bounds", "stopped".
   std::string FailureReason() const;
 };
 
@@ -194,14 +260,17 @@ class IpoptCollocation {
   absl::StatusOr<CollocationResult> SolveFrom(const CollocationProblem& problem,
                                               const std::vector<CollocationGuess>& guesses);
 
-  // The default guesses Solve starts from.
+  // See "Stopping" above; an empty function clears it.
+  void set_stop_request(std::function<bool()> stop);
+
+  // The default guesses Solve starts from (problem.intervals + 1 knots).
   std::vector<CollocationGuess> DefaultGuesses(const CollocationProblem& problem) const;
 
   const System& system() const;
   const RunningCost& cost() const;
   const IpoptCollocationOptions& options() const;
-  // Whether the exact Hessian is used (the option is on and the model's
-  // second derivatives are known).
+  // Whether the exact Hessian is used (the option is on and the model
+  // has second derivatives).
   bool uses_exact_hessian() const;
 
  private:

@@ -38,17 +38,18 @@ using LocalMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen:
 
 HermiteSimpsonTranscription::HermiteSimpsonTranscription(const System& system,
                                                          const RunningCost& cost,
-                                                         int intervals,
-                                                         const DynamicsSecondDerivatives* d2f)
+                                                         int intervals, bool exact_hessian,
+                                                         std::vector<const PathConstraint*> path_constraints)
     : system_(system),
       cost_(cost),
-      d2f_(d2f),
+      exact_hessian_(exact_hessian),
       n_(system.state_dim()),
       m_(system.control_dim()),
       N_(intervals),
       stride_(2 * system.state_dim() + system.control_dim()),
       local_size_(3 * system.state_dim() + 2 * system.control_dim() + 1) {
   KINOPLAN_CHECK(N_ >= 1);
+  KINOPLAN_CHECK(!exact_hessian_ || system_.has_second_derivatives());
   const int L = local_size_;
   // Jacobian: every row of interval k is dense over its L local variables.
   for (int k = 0; k < N_; ++k) {
@@ -74,6 +75,89 @@ HermiteSimpsonTranscription::HermiteSimpsonTranscription(const System& system,
         }
         hess_slot_[(static_cast<size_t>(k) * L + a) * L + b] = it->second;
       }
+    }
+  }
+  // Path constraints: a block per (constraint, point where imposed), rows in
+  // that order after the dynamics rows.
+  const int P = n_ + m_;
+  int row = 2 * n_ * N_;
+  for (const PathConstraint* c : path_constraints) {
+    KINOPLAN_CHECK(c != nullptr && c->num_rows() >= 1);
+    const std::vector<int>& vars = c->variables();
+    for (size_t j = 0; j < vars.size(); ++j) {
+      KINOPLAN_CHECK(vars[j] >= 0 && vars[j] < P && (j == 0 || vars[j] > vars[j - 1]))
+          << "path constraint variables must be sorted, distinct, in [0, n + m)";
+    }
+    for (int point = 0; point < num_points(); ++point) {
+      if (!c->ImposedAt(point, num_points())) continue;
+      PathBlock b;
+      b.constraint = c;
+      b.point = point;
+      b.row = row;
+      const int k = point / 2;
+      const bool midpoint = point % 2 == 1;
+      for (int v : vars) {
+        std::vector<std::pair<int, double>> cols;
+        if (!midpoint) {
+          cols.emplace_back(x_index(k) + v, 1.0);  // u_k follows x_k
+        } else if (v < n_) {
+          cols.emplace_back(xm_index(k) + v, 1.0);
+        } else {
+          cols.emplace_back(u_index(k) + v - n_, 0.5);
+          cols.emplace_back(u_index(k + 1) + v - n_, 0.5);
+        }
+        b.columns.push_back(std::move(cols));
+      }
+      b.jac_begin = static_cast<int>(jac_rows_.size());
+      for (int r = 0; r < c->num_rows(); ++r) {
+        for (const auto& cols : b.columns) {
+          for (const auto& [col, f] : cols) {
+            jac_rows_.push_back(row + r);
+            jac_cols_.push_back(col);
+          }
+        }
+      }
+      for (const auto& ca : b.columns) {
+        for (const auto& [ga, fa] : ca) {
+          for (const auto& cb : b.columns) {
+            for (const auto& [gb, fb] : cb) {
+              if (ga < gb) continue;
+              auto [it, inserted] = slot_of.emplace(std::make_pair(ga, gb),
+                                                   static_cast<int>(hess_rows_.size()));
+              if (inserted) {
+                hess_rows_.push_back(ga);
+                hess_cols_.push_back(gb);
+              }
+              b.hess_slots.push_back(it->second);
+            }
+          }
+        }
+      }
+      row += c->num_rows();
+      blocks_.push_back(std::move(b));
+    }
+  }
+  path_rows_ = row - 2 * n_ * N_;
+}
+
+void HermiteSimpsonTranscription::Gather(const double* z, const PathBlock& b,
+                                         double* v) const {
+  const std::vector<int>& vars = b.constraint->variables();
+  for (size_t j = 0; j < vars.size(); ++j) {
+    double value = 0.0;
+    for (const auto& [col, f] : b.columns[j]) value += f * z[col];
+    v[j] = value;
+  }
+}
+
+void HermiteSimpsonTranscription::ConstraintBounds(double* lower, double* upper) const {
+  std::fill(lower, lower + 2 * n_ * N_, 0.0);
+  std::fill(upper, upper + 2 * n_ * N_, 0.0);
+  for (const PathBlock& b : blocks_) {
+    b.constraint->Bounds(b.point, lower + b.row, upper + b.row);
+    for (int r = 0; r < b.constraint->num_rows(); ++r) {
+      lower[b.row + r] = Finite(lower[b.row + r]);
+      upper[b.row + r] = Finite(upper[b.row + r]);
     }
   }
 }
@@ -130,6 +214,11 @@ void HermiteSimpsonTranscription::Constraints(const double* z, double* c) const 
     mid = xm - 0.5 * (xk + xk1) - (h / 8.0) * (fk - fk1);
     def = xk1 - xk - (h / 6.0) * (fk + 4.0 * fm + fk1);
   }
+  double v[kMaxPointDim];
+  for (const PathBlock& b : blocks_) {
+    Gather(z, b, v);
+    b.constraint->Evaluate(b.point, v, c + b.row);
+  }
 }
 
 void HermiteSimpsonTranscription::JacobianValues(const double* z, double* values) const {
@@ -171,11 +260,23 @@ void HermiteSimpsonTranscription::JacobianValues(const double* z, double* values
     for (int r = 0; r < 2 * n; ++r)
       for (int j = 0; j < L; ++j) *out++ = J(r, j);
   }
+  double v[kMaxPointDim];
+  std::vector<double> g;
+  for (const PathBlock& b : blocks_) {
+    const int rows = b.constraint->num_rows(), V = static_cast<int>(b.columns.size());
+    g.resize(static_cast<size_t>(rows) * V);
+    Gather(z, b, v);
+    b.constraint->Jacobian(b.point, v, g.data());
+    double* out = values + b.jac_begin;
+    for (int r = 0; r < rows; ++r)
+      for (int j = 0; j < V; ++j)
+        for (const auto& [col, f] : b.columns[j]) *out++ = f * g[r * V + j];
+  }
 }
 
 void HermiteSimpsonTranscription::HessianValues(const double* z, double sigma,
                                                 const double* lambda, double* values) const {
-  KINOPLAN_CHECK(d2f_ != nullptr) << "exact Hessian without second derivatives";
+  KINOPLAN_CHECK(exact_hessian_) << "exact Hessian without second derivatives";
   std::fill(values, values + hessian_nonzeros(), 0.0);
   const double h = z[tf_index()] / N_;
   const int n = n_, m = m_, L = local_size_, P = n + m;
@@ -208,7 +309,7 @@ void HermiteSimpsonTranscription::HessianValues(const double* z, double sigma,
     // Knot points: (x, u) contiguous at local offsets 0 and 2n + m.
     for (const auto& [x, u, mu, off] :
          {std::make_tuple(&xk, &uk, &mu_k, cxk), std::make_tuple(&xk1, &uk1, &mu_k1, cxk1)}) {
-      d2f_->WeightedHessian(*x, *u, *mu, &W);
+      system_.WeightedHessian(*x, *u, *mu, &W);
       H.block(off, off, P, P) += h * W;
       system_.Jacobians(*x, *u, &A, &B);
       const RowVec gx = (A.transpose() * *mu).transpose() / N_;
@@ -218,7 +319,7 @@ void HermiteSimpsonTranscription::HessianValues(const double* z, double sigma,
     }
     // Midpoint: (xm, um) with um = (u_k + u_k1) / 2, so d um / d u_k = I / 2.
     {
-      d2f_->WeightedHessian(xm, um, mu_m, &W);
+      system_.WeightedHessian(xm, um, mu_m, &W);
       const StateBlock Wxx = W.topLeftCorner(n, n);
       const ControlStateBlock Wux = W.bottomLeftCorner(m, n);
       const ControlBlock Wuu = W.bottomRightCorner(m, m);
@@ -254,6 +355,20 @@ void HermiteSimpsonTranscription::HessianValues(const double* z, double sigma,
     const int* slots = hess_slot_.data() + static_cast<size_t>(k) * L * L;
     for (int a = 0; a < L; ++a)
       for (int b = 0; b <= a; ++b) values[slots[a * L + b]] += H(a, b);
+  }
+  double v[kMaxPointDim], hv[kMaxPointDim * kMaxPointDim];
+  for (const PathBlock& b : blocks_) {
+    const int V = static_cast<int>(b.columns.size());
+    Gather(z, b, v);
+    b.constraint->WeightedHessian(b.point, v, lambda + b.row, hv);
+    const int* slot = b.hess_slots.data();
+    for (int ja = 0; ja < V; ++ja)
+      for (const auto& [ga, fa] : b.columns[ja])
+        for (int jb = 0; jb < V; ++jb)
+          for (const auto& [gb, fb] : b.columns[jb]) {
+            if (ga < gb) continue;
+            values[*slot++] += fa * fb * hv[ja * V + jb];
+          }
   }
 }
 
@@ -299,23 +414,41 @@ void HermiteSimpsonTranscription::VariableBounds(const CollocationProblem& probl
 
 void HermiteSimpsonTranscription::Pack(const CollocationGuess& guess, double* z) const {
   KINOPLAN_CHECK(static_cast<int>(guess.x.size()) == N_ + 1 &&
-                 static_cast<int>(guess.u.size()) == N_ + 1)
+                 static_cast<int>(guess.u.size()) == N_ + 1 &&
+                 (guess.xm.empty() || static_cast<int>(guess.xm.size()) == N_))
       << "guess '" << guess.name << "' needs " << N_ + 1 << " knots";
   for (int k = 0; k <= N_; ++k) {
-    KINOPLAN_CHECK(guess.x[k].size() == n_ && guess.u[k].size() == m_);
+    KINOPLAN_CHECK(guess.x[k].size() == n_ && guess.u[k].size() == m_ &&
+                   (guess.xm.empty() || k == N_ || guess.xm[k].size() == n_));
     for (int i = 0; i < n_; ++i) z[x_index(k) + i] = guess.x[k][i];
     for (int i = 0; i < m_; ++i) z[u_index(k) + i] = guess.u[k][i];
     if (k < N_) {
-      for (int i = 0; i < n_; ++i)
-        z[xm_index(k) + i] = 0.5 * (guess.x[k][i] + guess.x[k + 1][i]);
+      for (int i = 0; i < n_; ++i) {
+        z[xm_index(k) + i] =
+            guess.xm.empty() ? 0.5 * (guess.x[k][i] + guess.x[k + 1][i]) : guess.xm[k][i];
+      }
     }
   }
   z[tf_index()] = guess.tf;
 }
 
+CollocationGuess HermiteSimpsonTranscription::ToGuess(const double* z, std::string name) const {
+  CollocationGuess g;
+  g.name = std::move(name);
+  g.tf = z[tf_index()];
+  for (int k = 0; k <= N_; ++k) {
+    g.x.push_back(Eigen::Map<const Eigen::VectorXd>(z + x_index(k), n_));
+    g.u.push_back(Eigen::Map<const Eigen::VectorXd>(z + u_index(k), m_));
+    if (k < N_) g.xm.push_back(Eigen::Map<const Eigen::VectorXd>(z + xm_index(k), n_));
+  }
+  return g;
+}
+
 // --- CollocationNlp -------------------------------------------------------------
 
-CollocationNlp::CollocationNlp(const HermiteSimpsonTranscription& tr) : tr_(tr) {}
+CollocationNlp::CollocationNlp(const HermiteSimpsonTranscription& tr,
+                               std::function<bool()> stop)
+    : tr_(tr), stop_(std::move(stop)) {}
 
 void CollocationNlp::Reset(const std::vector<double>& lower, const std::vector<double>& upper,
                            const std::vector<double>& start) {
@@ -324,6 +457,9 @@ void CollocationNlp::Reset(const std::vector<double>& lower, const std::vector<d
   lower_ = lower;
   upper_ = upper;
   start_ = start;
+  g_lower_.resize(tr_.num_constraints());
+  g_upper_.resize(tr_.num_constraints());
+  tr_.ConstraintBounds(g_lower_.data(), g_upper_.data());
   solution_.clear();
   objective_ = 0.0;
 }
@@ -342,9 +478,10 @@ bool CollocationNlp::get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::
                                      Ipopt::Index m, Ipopt::Number* g_l, Ipopt::Number* g_u) {
   std::copy(lower_.begin(), lower_.end(), x_l);
   std::copy(upper_.begin(), upper_.end(), x_u);
-  std::fill(g_l, g_l + m, 0.0);
-  std::fill(g_u, g_u + m, 0.0);
-  return n == static_cast<Ipopt::Index>(lower_.size());
+  std::copy(g_lower_.begin(), g_lower_.end(), g_l);
+  std::copy(g_upper_.begin(), g_upper_.end(), g_u);
+  return n == static_cast<Ipopt::Index>(lower_.size()) &&
+         m == static_cast<Ipopt::Index>(g_lower_.size());
 }
 
 bool CollocationNlp::get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x,
@@ -406,6 +543,14 @@ void CollocationNlp::finalize_solution(Ipopt::SolverReturn, Ipopt::Index n,
                                        Ipopt::IpoptCalculatedQuantities*) {
   solution_.assign(x, x + n);
   objective_ = obj_value;
+}
+
+bool CollocationNlp::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index, Ipopt::Number,
+                                           Ipopt::Number, Ipopt::Number, Ipopt::Number,
+                                           Ipopt::Number, Ipopt::Number, Ipopt::Number,
+                                           Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
+                                           Ipopt::IpoptCalculatedQuantities*) {
+  return !(stop_ && stop_());
 }
 
 std::string IpoptStatusName(int status) {

@@ -11,6 +11,9 @@
 // so the variables of interval k, [x_k, u_k, xm_k, x_{k+1}, u_{k+1}], are
 // the contiguous range [k S, k S + 3n + 2m), plus tf. Constraints of
 // interval k: rows [2kn, 2kn + n) midpoint, [2kn + n, 2(k+1)n) defect.
+// Path constraints follow, from row 2nN: for each constraint (in the
+// problem's order), for each collocation point where it is imposed (in
+// time order), its num_rows() rows.
 #ifndef KINOPLAN_STEERING_IPOPT_COLLOCATION_INTERNAL_H_
 #define KINOPLAN_STEERING_IPOPT_COLLOCATION_INTERNAL_H_
 
@@ -23,22 +26,26 @@
 #include "dynamics/running_cost.h"
 #include "dynamics/system.h"
 #include "steering/ipopt_collocation.h"
-#include "steering/ipopt_second_derivatives.h"
+#include <functional>
 
 namespace kinoplan::internal {
 
 class HermiteSimpsonTranscription {
  public:
-  // `d2f` may be null (then HessianValues must not be called). All
-  // references must outlive the transcription.
+  // With `exact_hessian` the system must have second derivatives (else
+  // HessianValues must not be called). All references, and the path
+  // constraints, must outlive the transcription.
   HermiteSimpsonTranscription(const System& system, const RunningCost& cost, int intervals,
-                              const DynamicsSecondDerivatives* d2f);
+                              bool exact_hessian,
+                              std::vector<const PathConstraint*> path_constraints = {});
 
   int n() const { return n_; }
   int m() const { return m_; }
   int intervals() const { return N_; }
   int num_variables() const { return N_ * stride_ + n_ + m_ + 1; }
-  int num_constraints() const { return 2 * n_ * N_; }
+  int num_constraints() const { return 2 * n_ * N_ + path_rows_; }
+  int num_path_rows() const { return path_rows_; }
+  int num_points() const { return 2 * N_ + 1; }
   int x_index(int k) const { return k * stride_; }
   int u_index(int k) const { return k * stride_ + n_; }
   int xm_index(int k) const { return k * stride_ + n_ + m_; }
@@ -61,14 +68,20 @@ class HermiteSimpsonTranscription {
   void HessianValues(const double* z, double sigma, const double* lambda,
                      double* values) const;
 
+  // Constraint bounds: 0 for the dynamics rows, the path constraints' own.
+  void ConstraintBounds(double* lower, double* upper) const;
+
   // Variable bounds of `problem` (fixed x_0, fixed terminal components,
   // the system's bounds elsewhere, tf in [tf_min, tf_max]); +-inf as +-1e20.
   // Finite state bounds of x_1..x_N and the midpoints are tightened by
   // `state_margin` (>= 0; the back-off against excursions between samples).
   void VariableBounds(const CollocationProblem& problem, double tf_min, double tf_max,
                       double state_margin, double* lower, double* upper) const;
-  // The decision vector of a guess (midpoint states = knot averages).
+  // The decision vector of a guess (midpoint states = the guess's, or the
+  // knot averages when it has none).
   void Pack(const CollocationGuess& guess, double* z) const;
+  // The inverse: knot states, controls, midpoint states and tf of z.
+  CollocationGuess ToGuess(const double* z, std::string name) const;
 
  private:
   // Local variables of interval k: [x_k, u_k, xm_k, x_{k+1}, u_{k+1}, tf],
@@ -79,10 +92,25 @@ class HermiteSimpsonTranscription {
   void Unpack(const double* z, int k, StateVector* xk, ControlVector* uk, StateVector* xm,
               StateVector* xk1, ControlVector* uk1) const;
 
+  // One path constraint imposed at one point: its first row, and for each of
+  // its variables the (global column, factor) pairs the variable expands to
+  // (a midpoint's control is the average of two knot controls).
+  struct PathBlock {
+    const PathConstraint* constraint;
+    int point, row;
+    std::vector<std::vector<std::pair<int, double>>> columns;  // per variable
+    int jac_begin;                 // its first Jacobian entry
+    std::vector<int> hess_slots;   // per (a, ea, b, eb) with col(a) >= col(b), in loop order
+  };
+  // The point's (x, u) values of the block's variables.
+  void Gather(const double* z, const PathBlock& block, double* v) const;
+
   const System& system_;
   const RunningCost& cost_;
-  const DynamicsSecondDerivatives* d2f_;
+  bool exact_hessian_;
   int n_, m_, N_, stride_, local_size_;
+  std::vector<PathBlock> blocks_;
+  int path_rows_ = 0;
   std::vector<int> jac_rows_, jac_cols_;
   std::vector<int> hess_rows_, hess_cols_;
   // hess_slot_[k * L * L + a * L + b] (a >= b): the value slot of local (a, b).
@@ -92,7 +120,10 @@ class HermiteSimpsonTranscription {
 // The Ipopt view of one problem from one starting point.
 class CollocationNlp final : public Ipopt::TNLP {
  public:
-  explicit CollocationNlp(const HermiteSimpsonTranscription& tr);
+  // `stop` (may be empty) is polled once per Ipopt iteration; when it
+  // returns true the solve ends with User_Requested_Stop.
+  explicit CollocationNlp(const HermiteSimpsonTranscription& tr,
+                          std::function<bool()> stop = {});
   // The next solve's variable bounds and starting point (Ipopt's
   // ReOptimizeTNLP needs the same TNLP object for every solve).
   void Reset(const std::vector<double>& lower, const std::vector<double>& upper,
@@ -123,13 +154,21 @@ class CollocationNlp final : public Ipopt::TNLP {
                          const Ipopt::Number* g, const Ipopt::Number* lambda,
                          Ipopt::Number obj_value, const Ipopt::IpoptData* ip_data,
                          Ipopt::IpoptCalculatedQuantities* ip_cq) override;
+  bool intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index iter,
+                             Ipopt::Number obj_value, Ipopt::Number inf_pr,
+                             Ipopt::Number inf_du, Ipopt::Number mu, Ipopt::Number d_norm,
+                             Ipopt::Number regularization_size, Ipopt::Number alpha_du,
+                             Ipopt::Number alpha_pr, Ipopt::Index ls_trials,
+                             const Ipopt::IpoptData* ip_data,
+                             Ipopt::IpoptCalculatedQuantities* ip_cq) override;
 
   const std::vector<double>& solution() const { return solution_; }
   double objective() const { return objective_; }
 
  private:
   const HermiteSimpsonTranscription& tr_;
-  std::vector<double> lower_, upper_, start_;
+  std::function<bool()> stop_;
+  std::vector<double> lower_, upper_, start_, g_lower_, g_upper_;
   std::vector<double> solution_;
   double objective_ = 0.0;
 };

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <random>
 
@@ -13,7 +14,6 @@
 #include "dynamics/trajectory.h"
 #include "gtest/gtest.h"
 #include "steering/ipopt_collocation_internal.h"
-#include "steering/ipopt_second_derivatives.h"
 
 namespace kinoplan {
 namespace {
@@ -35,11 +35,60 @@ std::unique_ptr<IpoptCollocation> MakeSolver(const System& sys, RunningCost cost
 
 // --- The transcription's derivatives against central differences --------------
 
+// A nonlinear test constraint over a state entry, another state entry and
+// a control entry (so a midpoint's averaged control is exercised), two rows,
+// imposed at every point but those divisible by 3 (so ImposedAt is).
+class TestPathConstraint final : public PathConstraint {
+ public:
+  explicit TestPathConstraint(int n) : vars_{0, 2, n + 1} {}
+  int num_rows() const override { return 2; }
+  const std::vector<int>& variables() const override { return vars_; }
+  bool ImposedAt(int point, int) const override { return point % 3 != 0; }
+  void Bounds(int point, double* lo, double* hi) const override {
+    lo[0] = -1.0 - point;
+    hi[0] = 1.0;
+    lo[1] = -std::numeric_limits<double>::infinity();
+    hi[1] = 2.0;
+  }
+  void Evaluate(int point, const double* v, double* g) const override {
+    g[0] = v[0] * v[0] * std::sin(v[1]) + v[2] * v[0] + 0.1 * point;
+    g[1] = std::exp(0.3 * v[2]) + v[1] * v[2];
+  }
+  void Jacobian(int, const double* v, double* J) const override {
+    J[0] = 2 * v[0] * std::sin(v[1]) + v[2];
+    J[1] = v[0] * v[0] * std::cos(v[1]);
+    J[2] = v[0];
+    J[3] = 0.0;
+    J[4] = v[2];
+    J[5] = 0.3 * std::exp(0.3 * v[2]) + v[1];
+  }
+  void WeightedHessian(int, const double* v, const double* w, double* H) const override {
+    const double s = std::sin(v[1]), c = std::cos(v[1]);
+    // Row 0: [2s, 2 v0 c, 1; 2 v0 c, -v0^2 s, 0; 1, 0, 0]
+    // Row 1: [0, 0, 0; 0, 0, 1; 0, 1, 0.09 exp(0.3 v2)]
+    H[0] = w[0] * 2 * s;
+    H[1] = H[3] = w[0] * 2 * v[0] * c;
+    H[2] = H[6] = w[0];
+    H[4] = -w[0] * v[0] * v[0] * s;
+    H[5] = H[7] = w[1];
+    H[8] = w[1] * 0.09 * std::exp(0.3 * v[2]);
+  }
+
+ private:
+  std::vector<int> vars_;
+};
+
 void CheckTranscriptionDerivatives(const System& sys, const RunningCost& cost, int N,
-                                   uint64_t seed) {
-  auto d2f = MakeSecondDerivatives(sys);
-  ASSERT_NE(d2f, nullptr);
-  internal::HermiteSimpsonTranscription tr(sys, cost, N, d2f.get());
+                                   uint64_t seed, const PathConstraint* path = nullptr) {
+  std::vector<const PathConstraint*> paths;
+  if (path != nullptr) paths.push_back(path);
+  internal::HermiteSimpsonTranscription tr(sys, cost, N, /*exact_hessian=*/true, paths);
+  if (path != nullptr) {
+    int imposed = 0;
+    for (int p = 0; p < 2 * N + 1; ++p) imposed += path->ImposedAt(p, 2 * N + 1);
+    ASSERT_EQ(tr.num_path_rows(), 2 * imposed);
+    ASSERT_EQ(tr.num_constraints(), 2 * sys.state_dim() * N + 2 * imposed);
+  }
   const int nv = tr.num_variables(), nc = tr.num_constraints();
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> d(-1.5, 1.5);
@@ -115,10 +164,60 @@ TEST(HermiteSimpsonTranscriptionTest, DoubleIntegratorDerivativesMatchFiniteDiff
   CheckTranscriptionDerivatives(di, UnitCost(2), 5, 3);
 }
 
+TEST(HermiteSimpsonTranscriptionTest, PathConstraintDerivativesMatchFiniteDifferences) {
+  KinematicCar car;
+  const TestPathConstraint car_path(4);
+  CheckTranscriptionDerivatives(car, UnitCost(2), 4, 5, &car_path);
+  CheckTranscriptionDerivatives(car, UnitCost(2), 7, 6, &car_path);
+  DoubleIntegrator2D di;
+  const TestPathConstraint di_path(4);
+  CheckTranscriptionDerivatives(di, UnitCost(2), 5, 7, &di_path);
+}
+
+TEST(HermiteSimpsonTranscriptionTest, PathConstraintValuesAtKnotsAndMidpoints) {
+  // g at point 2k is g(x_k, u_k); at 2k + 1 it is g(xm_k, (u_k + u_k1) / 2).
+  KinematicCar car;
+  const TestPathConstraint path(4);
+  const int N = 3;
+  internal::HermiteSimpsonTranscription tr(car, UnitCost(2), N, true, {&path});
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> d(-1, 1);
+  std::vector<double> z(tr.num_variables());
+  for (double& zi : z) zi = d(rng);
+  std::vector<double> c(tr.num_constraints()), lo(tr.num_constraints()), hi(tr.num_constraints());
+  tr.Constraints(z.data(), c.data());
+  tr.ConstraintBounds(lo.data(), hi.data());
+  int row = 2 * 4 * N;
+  for (int p = 0; p < 2 * N + 1; ++p) {
+    if (p % 3 == 0) continue;
+    const int k = p / 2;
+    double v[3];
+    if (p % 2 == 0) {
+      v[0] = z[tr.x_index(k)];
+      v[1] = z[tr.x_index(k) + 2];
+      v[2] = z[tr.u_index(k) + 1];
+    } else {
+      v[0] = z[tr.xm_index(k)];
+      v[1] = z[tr.xm_index(k) + 2];
+      v[2] = 0.5 * (z[tr.u_index(k) + 1] + z[tr.u_index(k + 1) + 1]);
+    }
+    double g[2], glo[2], ghi[2];
+    path.Evaluate(p, v, g);
+    path.Bounds(p, glo, ghi);
+    EXPECT_EQ(c[row], g[0]) << p;
+    EXPECT_EQ(c[row + 1], g[1]) << p;
+    EXPECT_EQ(lo[row], glo[0]);
+    EXPECT_EQ(hi[row + 1], ghi[1]);
+    EXPECT_EQ(lo[row + 1], -1e20);  // -inf as Ipopt's infinity
+    row += 2;
+  }
+  EXPECT_EQ(row, tr.num_constraints());
+}
+
 TEST(HermiteSimpsonTranscriptionTest, ObjectiveIsTheFirstOrderHoldIntegral) {
   KinematicCar car;
   RunningCost cost{1.0, (ControlVector(2) << 1.0, 3.0).finished()};
-  internal::HermiteSimpsonTranscription tr(car, cost, 6, nullptr);
+  internal::HermiteSimpsonTranscription tr(car, cost, 6, /*exact_hessian=*/false);
   std::mt19937_64 rng(4);
   std::uniform_real_distribution<double> d(-2, 2);
   std::vector<double> z(tr.num_variables());
