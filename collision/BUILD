@@ -37,6 +37,14 @@ cc_test(
     ],
 )
 
+# Per-obstacle signed distance with gradient and Hessian (for optimisers).
+cc_library(
+    name = "inflated_obstacle",
+    srcs = ["inflated_obstacle.cc"],
+    hdrs = ["inflated_obstacle.h"],
+    deps = ["//third_party:eigen"],
+)
+
 # Point / segment / path queries and clearance against inflated obstacles.
 cc_library(
     name = "collision_checker",
@@ -44,6 +52,7 @@ cc_library(
     hdrs = ["collision_checker.h"],
     deps = [
         ":geometry",
+        ":inflated_obstacle",
         ":scenario",
         "//base:check",
         "//third_party:eigen",
@@ -56,7 +65,21 @@ cc_library(
     deps = [
         ":collision_checker",
         ":geometry",
+        ":inflated_obstacle",
         ":scenario",
+    ],
+)
+
+cc_test(
+    name = "inflated_obstacle_test",
+    size = "small",
+    srcs = ["inflated_obstacle_test.cc"],
+    data = ["//data:scenarios"],
+    deps = [
+        ":collision_checker",
+        ":inflated_obstacle",
+        ":scenario",
+        "//third_party:gtest_main",
     ],
 )
 

@@ -24,12 +24,14 @@ CollisionChecker::CollisionChecker(const Scenario& scenario, double margin)
       KINOPLAN_CHECK(c->radius >= 0) << "circle radius " << c->radius;
       const double r = c->radius + inflation_;
       discs_.push_back(Disc{c->center, r, r * r});
+      obstacles_.push_back(InflatedObstacle::Disc(c->center, r));
       disc_aabbs_.push_back(
           Aabb{c->center.x() - r, c->center.y() - r, c->center.x() + r, c->center.y() + r});
     } else {
       const Box& b = std::get<Box>(o.shape);
       KINOPLAN_CHECK((b.min.array() <= b.max.array()).all()) << "box with min > max";
       boxes_.push_back(RoundedBox{b.min, b.max});
+      obstacles_.push_back(InflatedObstacle::RoundedBox(b.min, b.max, inflation_));
       box_aabbs_.push_back(Aabb{b.min.x() - inflation_, b.min.y() - inflation_,
                                 b.max.x() + inflation_, b.max.y() + inflation_});
     }

@@ -5,11 +5,13 @@
 //   checker.PointFree({1, 1});                    // true
 //   checker.SegmentFree({1, 1}, {6, 6});          // false: crosses the circle at (4, 4)
 //   checker.PathFree(positions);                  // each consecutive pair as a segment
-//   checker.StatesFree(trajectory.x);             // the same on full states' positions
+//   checker.StatesFree(trajectory.x, system.position_indices());  // full states' positions
 //   double d = checker.Clearance({1, 1});         // signed distance, > 0 when free
+//   for (const InflatedObstacle& o : checker.obstacles())        // per obstacle, with
+//     o.SignedDistance(p);                                       // derivatives
 //
 // The robot is a disc of radius robot_radius, its centre is the position
-// (state[0..1] of both systems). Obstacles are inflated by
+// (System::Position). Obstacles are inflated by
 // inflation = robot_radius + margin: a circle (c, r) becomes the closed disc
 // (c, r + inflation); a box [lo, hi] becomes the closed rounded box
 // {p : dist(p, [lo, hi]) <= inflation} (the Minkowski sum, NOT the box grown
@@ -32,11 +34,13 @@
 #ifndef KINOPLAN_COLLISION_COLLISION_CHECKER_H_
 #define KINOPLAN_COLLISION_COLLISION_CHECKER_H_
 
+#include <array>
 #include <iterator>
 #include <vector>
 
 #include "Eigen/Core"
 #include "absl/types/span.h"
+#include "collision/inflated_obstacle.h"
 #include "collision/scenario.h"
 
 namespace kinoplan {
@@ -60,18 +64,20 @@ class CollisionChecker {
   bool PathFree(absl::Span<const Eigen::Vector2d> points) const;
 
   // The same for a sequence of full states (e.g. Trajectory::x, any range
-  // of Eigen vectors with size >= 2 whose first two components are the
-  // position): consecutive positions as segments, as PathFree. The segments
-  // are chords of the true curve: sample edges densely enough for that.
+  // of Eigen vectors) whose position is at `position_indices`
+  // (System::position_indices()): consecutive positions as segments, as
+  // PathFree. The segments are chords of the true curve: sample edges
+  // densely enough for that.
   template <typename StateRange>
-  bool StatesFree(const StateRange& states) const {
+  bool StatesFree(const StateRange& states, const std::array<int, 2>& position_indices) const {
     const auto n = std::size(states);
     if (n == 0) return true;
+    const int ix = position_indices[0], iy = position_indices[1];
     auto it = std::begin(states);
-    Eigen::Vector2d prev((*it)[0], (*it)[1]);
+    Eigen::Vector2d prev((*it)[ix], (*it)[iy]);
     if (n == 1) return PointFree(prev);
     for (++it; it != std::end(states); ++it) {
-      const Eigen::Vector2d next((*it)[0], (*it)[1]);
+      const Eigen::Vector2d next((*it)[ix], (*it)[iy]);
       if (!SegmentFree(prev, next)) return false;
       prev = next;
     }
@@ -89,6 +95,10 @@ class CollisionChecker {
 
   const Eigen::Vector2d& workspace_min() const { return workspace_min_; }
   const Eigen::Vector2d& workspace_max() const { return workspace_max_; }
+  // The inflated obstacles in file order, with their signed distances;
+  // Clearance(p) is the minimum of theirs and the workspace sides'.
+  const std::vector<InflatedObstacle>& obstacles() const { return obstacles_; }
+
   // robot_radius + margin: how far every obstacle is inflated.
   double inflation() const { return inflation_; }
   int num_obstacles() const { return static_cast<int>(discs_.size() + boxes_.size()); }
@@ -115,6 +125,7 @@ class CollisionChecker {
   std::vector<Aabb> disc_aabbs_;
   std::vector<RoundedBox> boxes_;
   std::vector<Aabb> box_aabbs_;
+  std::vector<InflatedObstacle> obstacles_;  // file order
 };
 
 }  // namespace kinoplan

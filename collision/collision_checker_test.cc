@@ -1,5 +1,6 @@
 #include "collision/collision_checker.h"
 
+#include <array>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -215,17 +216,33 @@ TEST(CollisionCheckerTest, StatesFreeChecksThePositionsOfFullStates) {
     s << x, y, 100, -100;  // the velocity part must be ignored
     return s;
   };
-  EXPECT_TRUE(c.StatesFree(std::vector<State>{}));
-  EXPECT_TRUE(c.StatesFree(std::vector<State>{state(1, 1)}));
-  EXPECT_FALSE(c.StatesFree(std::vector<State>{state(5, 5)}));
-  EXPECT_TRUE(c.StatesFree(std::vector<State>{state(3, 3), state(7, 3), state(7, 7)}));
-  EXPECT_FALSE(c.StatesFree(std::vector<State>{state(3, 3), state(7, 3), state(3, 7)}));
+  const std::array<int, 2> xy = {0, 1};
+  EXPECT_TRUE(c.StatesFree(std::vector<State>{}, xy));
+  EXPECT_TRUE(c.StatesFree(std::vector<State>{state(1, 1)}, xy));
+  EXPECT_FALSE(c.StatesFree(std::vector<State>{state(5, 5)}, xy));
+  EXPECT_TRUE(c.StatesFree(std::vector<State>{state(3, 3), state(7, 3), state(7, 7)}, xy));
+  EXPECT_FALSE(c.StatesFree(std::vector<State>{state(3, 3), state(7, 3), state(3, 7)}, xy));
   std::vector<Eigen::VectorXd> dynamic = {Eigen::Vector4d(2, 2, 0, 0), Eigen::Vector4d(2, 6, 0, 0),
                                           Eigen::Vector4d(8, 6, 0, 0)};
-  EXPECT_FALSE(c.StatesFree(dynamic));  // tangent on the second segment
+  EXPECT_FALSE(c.StatesFree(dynamic, xy));  // tangent on the second segment
   dynamic[2].y() = 6 + 1e-9;
   dynamic[1].y() = 6 + 1e-9;
-  EXPECT_TRUE(c.StatesFree(dynamic));
+  EXPECT_TRUE(c.StatesFree(dynamic, xy));
+}
+
+// Bug 4 of issue 15: StatesFree read state[0..1] whatever the system's
+// position indices. Here the position is at [2, 3] and [0, 1] hold a
+// velocity that would be free (or colliding) on its own.
+TEST(CollisionCheckerTest, StatesFreeReadsTheGivenPositionIndices) {
+  const CollisionChecker c(World({MakeCircle(V(5, 5), 1)}));
+  const std::array<int, 2> tail = {2, 3};
+  const std::vector<Eigen::Vector4d> through = {Eigen::Vector4d(1, 1, 3, 5),
+                                                Eigen::Vector4d(1, 1, 7, 5)};
+  EXPECT_FALSE(c.StatesFree(through, tail));  // positions (3, 5) -> (7, 5) cross the disc
+  const std::vector<Eigen::Vector4d> clear = {Eigen::Vector4d(5, 5, 1, 1),
+                                              Eigen::Vector4d(5, 5, 2, 1)};
+  EXPECT_TRUE(c.StatesFree(clear, tail));  // [0, 1] = (5, 5) is the disc's centre
+  EXPECT_FALSE(c.StatesFree(std::vector<Eigen::Vector4d>{Eigen::Vector4d(1, 1, 5, 5)}, tail));
 }
 
 // Dense sampling with Clearance as an independent oracle: Clearance is

@@ -276,6 +276,7 @@ cc_library(
         "//dynamics:running_cost",
         "//dynamics:system",
         "//third_party:absl_status",
+        "//third_party:absl_strings",
         "//third_party:eigen",
     ],
 )

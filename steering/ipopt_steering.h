@@ -16,6 +16,15 @@
 // partial_is_exact() is false (the end is within max_end_error, reported
 // in edge.end_error); supports_full() is false (a local NLP optimum is not
 // the exact TPBVP the interface promises; use IpoptCollocation directly).
+//
+// Edges keep the planners' edge contract: samples at most kMaxSampleSpacing
+// (0.05 s, planning/solution_check.h) apart and every sample's state within
+// the system's bounds to kBoundTolerance (1e-9, the edge checker's). Create
+// refuses options that promise less (DefaultOptions() has both).
+//
+// The stop request (Steering::set_stop_request) is polled once per Ipopt
+// iteration: a set request ends the solve, the call fails (SegCost +inf,
+// Steer false, last_result()->status == kStopped) and nothing is cached.
 #ifndef KINOPLAN_STEERING_IPOPT_STEERING_H_
 #define KINOPLAN_STEERING_IPOPT_STEERING_H_
 
@@ -34,9 +43,17 @@ namespace kinoplan {
 
 class IpoptSteering final : public Steering {
  public:
-  // InvalidArgument for bad options or cost. `system` must outlive this.
+  static constexpr double kMaxSampleSpacing = 0.05;  // [s]
+  static constexpr double kBoundTolerance = 1e-9;
+  // IpoptCollocationOptions{} with max_sample_spacing = kMaxSampleSpacing
+  // and bound_tolerance = kBoundTolerance.
+  static IpoptCollocationOptions DefaultOptions();
+
+  // InvalidArgument for bad options or cost, or options with
+  // max_sample_spacing > kMaxSampleSpacing or bound_tolerance >
+  // kBoundTolerance. `system` must outlive this.
   static absl::StatusOr<std::unique_ptr<IpoptSteering>> Create(
-      const System& system, RunningCost cost, IpoptCollocationOptions options = {});
+      const System& system, RunningCost cost, IpoptCollocationOptions options = DefaultOptions());
 
   const System& system() const override { return solver_->system(); }
   const RunningCost& running_cost() const override { return solver_->cost(); }
@@ -47,8 +64,7 @@ class IpoptSteering final : public Steering {
   const std::optional<CollocationResult>& last_result() const { return last_; }
 
  private:
-  explicit IpoptSteering(std::unique_ptr<IpoptCollocation> solver)
-      : solver_(std::move(solver)) {}
+  explicit IpoptSteering(std::unique_ptr<IpoptCollocation> solver);
 
   // Solves (or reuses the cached solve of) from -> to; the result or nullptr on failure.
   const CollocationResult* SolveCached(const StateVector& from, const Eigen::Vector2d& to);
@@ -61,6 +77,7 @@ class IpoptSteering final : public Steering {
   StateVector last_from_;
   Eigen::Vector2d last_to_;
   std::optional<CollocationResult> last_;
+  bool last_cached_ = false;  // last_ answers (last_from_, last_to_)
 };
 
 }  // namespace kinoplan
