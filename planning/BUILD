@@ -300,3 +300,73 @@ cc_test(
         "//third_party:gtest_main",
     ],
 )
+
+# Verified refinement of a plan (steering:trajectory_refiner + CheckSolution).
+cc_library(
+    name = "refine",
+    srcs = ["refine.cc"],
+    hdrs = ["refine.h"],
+    deps = [
+        ":problem",
+        ":solution_check",
+        "//collision:collision_checker",
+        "//dynamics:trajectory",
+        "//steering:trajectory_refiner",
+        "//third_party:absl_status",
+        "//third_party:absl_strings",
+    ],
+)
+
+# Stored plans and their problems, for the refinement's tests and benchmark.
+cc_library(
+    name = "refine_test_util",
+    testonly = True,
+    srcs = ["refine_test_util.cc"],
+    hdrs = ["refine_test_util.h"],
+    data = [
+        "//data:scenarios",
+    ] + glob(["testdata/plans/*.json"]),
+    deps = [
+        ":problem",
+        ":scenario_limits",
+        "//base:check",
+        "//collision:collision_checker",
+        "//collision:scenario",
+        "//dynamics:double_integrator",
+        "//dynamics:kinematic_car",
+        "//dynamics:system",
+        "//dynamics:trajectory",
+        "//third_party:json",
+    ],
+)
+
+cc_test(
+    name = "refine_test",
+    srcs = ["refine_test.cc"],
+    deps = [
+        ":refine",
+        ":refine_test_util",
+        ":solution_check",
+        "//dynamics:trajectory",
+        "//third_party:gtest_main",
+    ],
+)
+
+# bazel run --config=bench //planning:refine_benchmark
+cc_binary(
+    name = "refine_benchmark",
+    testonly = True,
+    srcs = ["refine_benchmark.cc"],
+    deps = [
+        ":refine",
+        ":refine_test_util",
+        "//third_party:benchmark_main",
+    ],
+)
+
+sh_test(
+    name = "refine_benchmark_smoke_test",
+    srcs = ["refine_benchmark_smoke_test.sh"],
+    args = ["$(location :refine_benchmark)"],
+    data = [":refine_benchmark"],
+)

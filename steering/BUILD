@@ -292,3 +292,39 @@ cc_test(
         "//third_party:gtest_main",
     ],
 )
+
+# --- Trajectory refinement (a feasible trajectory made locally optimal) ---
+cc_library(
+    name = "trajectory_refiner",
+    srcs = ["trajectory_refiner.cc"],
+    hdrs = ["trajectory_refiner.h"],
+    deps = [
+        ":ipopt_collocation",
+        "//base:check",
+        "//collision:inflated_obstacle",
+        "//dynamics:running_cost",
+        "//dynamics:system",
+        "//dynamics:trajectory",
+        "//dynamics:types",
+        "//third_party:absl_status",
+        "//third_party:absl_strings",
+        "//third_party:eigen",
+    ],
+)
+
+cc_test(
+    name = "trajectory_refiner_test",
+    srcs = ["trajectory_refiner_test.cc"],
+    deps = [
+        ":double_integrator_steering",
+        ":double_integrator_tpbvp",
+        ":ipopt_collocation",
+        ":trajectory_refiner",
+        "//collision:inflated_obstacle",
+        "//dynamics:double_integrator",
+        "//dynamics:integrator",
+        "//dynamics:kinematic_car",
+        "//dynamics:trajectory",
+        "//third_party:gtest_main",
+    ],
+)

@@ -172,6 +172,13 @@ class IpoptCollocationImpl {
         }
       }
     }
+    const double lo = p.tf_min > 0 ? p.tf_min : options_.tf_min;
+    const double hi = p.tf_max > 0 ? p.tf_max : options_.tf_max;
+    if (!(p.tf_min >= 0) || !(p.tf_max >= 0) || !std::isfinite(p.tf_max) || !(lo < hi)) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "collocation problem: tf_min = ", p.tf_min, ", tf_max = ", p.tf_max,
+          " must be 0 (the options') or give 0 < tf_min < tf_max < inf"));
+    }
     if (p.terminal_indices.empty() && p.path_constraints.empty()) {
       return absl::InvalidArgumentError("collocation problem: no terminal_indices");
     }
@@ -527,7 +534,8 @@ class IpoptCollocationImpl {
     const HermiteSimpsonTranscription& tr = *active_;
     const int nv = tr.num_variables();
     std::vector<double> lower(nv), upper(nv), start(nv);
-    tr.VariableBounds(p, options_.tf_min, options_.tf_max, state_margin, lower.data(),
+    tr.VariableBounds(p, p.tf_min > 0 ? p.tf_min : options_.tf_min,
+                      p.tf_max > 0 ? p.tf_max : options_.tf_max, state_margin, lower.data(),
                       upper.data());
     tr.Pack(g, start.data());
     for (int i = 0; i < nv; ++i) start[i] = std::clamp(start[i], lower[i], upper[i]);

@@ -179,6 +179,7 @@ struct CollocationProblem {
                                       // with path constraints (e.g. a goal region)
   StateVector terminal_state;         // size n; only terminal_indices are used
   int intervals = 0;                  // N of this solve, in [2, 10000]; 0: options.intervals
+  double tf_min = 0.0, tf_max = 0.0;  // this solve's final-time bounds; 0: the options'
   // Not owned; must outlive the solve. Their rows follow the dynamics rows.
   std::vector<const PathConstraint*> path_constraints;
 

@@ -1,0 +1,72 @@
+// Verified trajectory refinement: a plan made locally optimal
+// (steering/trajectory_refiner.h) and accepted only when it passes the
+// independent solution check and costs no more.
+//
+//   CollisionChecker exact(scenario);                    // margin 0, as for CheckSolution
+//   absl::StatusOr<RefinedPlan> r = RefinePlan(problem, exact, result.solution);
+//   if (!r.ok()) ...;                                    // bad input (InvalidArgument)
+//   use(r->trajectory, r->cost_after);                   // refined, or the plan unchanged
+//   log(r->applied, r->status, r->cost_before, r->time_s, r->intervals, r->iterations);
+//
+// What happens:
+//  1. The plan is validated: the trajectory convention, x[0] == problem.start
+//     (1e-9), and CheckSolution itself (a plan that fails it is bad input).
+//  2. TrajectoryRefiner with the problem's system, cost, the exact checker's
+//     inflated obstacles and workspace, and the problem's goal (goal_state,
+//     else goal_position within goal_tolerance), safety margin
+//     options.safety_margin, mesh by the refiner's rule from the plan's
+//     duration and `edges` (0: counted as the plan's control jumps + 1).
+//  3. The refined trajectory is re-simulated and checked with CheckSolution
+//     (options.check: the planner's resolution) against `exact`. Accepted
+//     when it passes and its cost is <= the plan's.
+//  4. If the check fails, up to options.retries more attempts, each with
+//     twice the mesh and twice the margin. If none passes, or Ipopt fails,
+//     or the refined cost is higher, the plan is returned unchanged and
+//     `status` says why.
+// So the returned trajectory always passes CheckSolution and its cost never
+// exceeds the plan's. Uses only problem.system, cost, start and goal_*
+// (no steering: callers without a planner may leave it unset).
+#ifndef KINOPLAN_PLANNING_REFINE_H_
+#define KINOPLAN_PLANNING_REFINE_H_
+
+#include <string>
+
+#include "absl/status/status.h"
+#include "absl/status/statusor.h"
+#include "collision/collision_checker.h"
+#include "dynamics/trajectory.h"
+#include "planning/problem.h"
+#include "planning/solution_check.h"
+#include "steering/trajectory_refiner.h"
+
+namespace kinoplan {
+
+struct RefineOptions {
+  TrajectoryRefinerOptions refiner;
+  SolutionCheckOptions check;  // the acceptance check (the planner's resolution)
+  double safety_margin = 0.02;  // [m] first attempt's clearance at knots and midpoints
+  int retries = 2;              // further attempts after a failed check (>= 0)
+  absl::Status Validate() const;
+};
+
+struct RefinedPlan {
+  bool applied = false;      // trajectory is the refined one
+  std::string status;        // "refined", or why the plan was kept
+  double cost_before = 0.0;  // TrajectoryCost of the plan
+  double cost_after = 0.0;   // of `trajectory` (== cost_before when not applied)
+  double time_s = 0.0;       // wall time of the whole call
+  int intervals = 0;         // N of the accepted (else the last) attempt
+  int iterations = 0;        // Ipopt iterations, all attempts and rounds
+  int attempts = 0;          // refinement attempts made
+  Trajectory trajectory;     // the refined trajectory, or the plan unchanged
+};
+
+// InvalidArgument for bad options or a bad plan (naming what is wrong);
+// otherwise a RefinedPlan (see above).
+absl::StatusOr<RefinedPlan> RefinePlan(const PlanningProblem& problem,
+                                       const CollisionChecker& exact, const Trajectory& plan,
+                                       int edges = 0, const RefineOptions& options = {});
+
+}  // namespace kinoplan
+
+#endif  // KINOPLAN_PLANNING_REFINE_H_

@@ -1,0 +1,178 @@
+// Trajectory refinement: a feasible trajectory (a sampling planner's plan)
+// made locally optimal, with free final time, by direct collocation with
+// Ipopt, obstacles as smooth constraints.
+//
+//   KinematicCar car;                                   // any System with second derivatives
+//   auto refiner = TrajectoryRefiner::Create(car, cost, TrajectoryRefinerOptions{});
+//   RefinementProblem p;
+//   p.start = plan.x[0];
+//   p.obstacles = checker.obstacles();                  // inflated by robot_radius (+ margin)
+//   p.workspace_min = checker.workspace_min(); p.workspace_max = checker.workspace_max();
+//   p.goal_position = goal; p.goal_tolerance = 0.5;     // or p.goal_state = x_goal
+//   p.edges = 12;                                       // the plan's edges (for the mesh rule)
+//   absl::StatusOr<RefinementResult> r = (*refiner)->Refine(p, plan);
+//   if (r.ok() && r->ok()) use(r->trajectory, r->cost);  // NOT yet verified: see
+//                                                        // planning/refine.h
+//
+// ## The problem
+//   minimise  integral_0^tf (w_t + u'Ru) dt   over u(.) and tf (free)
+//   s.t.      dx/dt = f(x, u), x(0) = start, the system's state / control bounds,
+//             position inside the workspace shrunk by safety_margin,
+//             clear of every inflated obstacle by safety_margin,
+//             the end: goal_state exactly if given; else the end position
+//             within goal_tolerance of goal_position (rest free), or exactly
+//             at it when goal_tolerance = 0 (PFF).
+// Transcribed by IpoptCollocation's Hermite-Simpson scheme (exact first and
+// second derivatives), the path constraints at every knot and interval
+// midpoint (IpoptCollocation's PathConstraint).
+//
+// ## Obstacles as smooth constraints
+//  - Disc (c, R): |p - c|^2 >= (R + margin)^2, exact (Hessian 2 lambda I).
+//  - Rounded box: the separating half-plane of each collocation point,
+//      d(p0) + n(p0) . (p - p0) >= margin,
+//    with d, n the box's signed distance and its gradient at the point's
+//    current position p0 (collision/inflated_obstacle.h). It is linear (no
+//    Hessian), and conservative: the rounded box is convex, so every p on
+//    the half-plane's side is outside it (by at least the margin). Fixed
+//    half-planes also keep each point on its side of the box: the plan's
+//    homotopy class. Being a linearisation, they are re-chosen from the
+//    solution and the problem re-solved, warm-started from its own
+//    solution ("rounds", up to max_rounds, until the cost moves by less than
+//    round_tolerance relative): the fixed point of the rounds is a KKT point
+//    of the problem with the true rounded boxes (a point's half-plane is
+//    then tangent to the box at the nearest point, where the true
+//    constraint's gradient is n).
+//  - Only obstacles within near_distance of a point's current position (by
+//    signed distance) are imposed at that point; after each round every
+//    point is re-checked against all obstacles and the rounds continue
+//    while one would be violated. (The continuous trajectory is checked by
+//    the caller anyway: planning/refine.h.)
+// Between collocation points the path can still clip an obstacle corner or
+// a disc by less than the margin allows; the caller verifies the
+// re-simulated trajectory (planning/refine.h retries with a finer mesh and a
+// larger margin).
+//
+// ## Mesh and warm start
+// N = clamp(max(ceil(duration / interval_duration), intervals_per_edge *
+// edges), min_intervals, max_intervals), or problem.intervals when > 0. The
+// first round starts from the initial trajectory resampled at the knots and
+// midpoints (states linearly interpolated between its samples, controls by
+// its first-order hold, tf = its duration).
+//
+// ## What is returned
+// The last round's IpoptCollocation result: controls on the knots (first-
+// order hold), states re-integrated from the start with RK4, samples at most
+// 0.05 s apart; cost = TrajectoryCost. Not thread-safe (Ipopt's MUMPS is
+// not, even across instances): parallelise with processes.
+#ifndef KINOPLAN_STEERING_TRAJECTORY_REFINER_H_
+#define KINOPLAN_STEERING_TRAJECTORY_REFINER_H_
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "absl/status/status.h"
+#include "absl/status/statusor.h"
+#include "collision/inflated_obstacle.h"
+#include "dynamics/running_cost.h"
+#include "dynamics/system.h"
+#include "dynamics/trajectory.h"
+#include "dynamics/types.h"
+#include "steering/ipopt_collocation.h"
+
+namespace kinoplan {
+
+struct TrajectoryRefinerOptions {
+  // Mesh rule (see above).
+  double interval_duration = 0.25;  // [s] > 0
+  int intervals_per_edge = 2;       // >= 0
+  int min_intervals = 20;           // >= 2
+  int max_intervals = 400;          // >= min_intervals, <= 10000
+  // Rounds of half-plane re-linearisation.
+  int max_rounds = 8;               // >= 1
+  double round_tolerance = 1e-9;    // relative cost change that ends them (>= 0)
+  double near_distance = 1.5;       // [m] obstacles imposed at points closer than this (> 0)
+  // Final time bounds relative to the initial duration.
+  double tf_min_factor = 0.05;      // in (0, 1]
+  double tf_max_factor = 5.0;       // >= 1
+  // The Ipopt side: tolerance, iterations, CPU per solve, mu_init, ...
+  // (intervals, tf bounds, sampling and bound tolerance are set by the
+  // refiner: samples <= 0.05 s apart, bounds to 1e-9, end error <= 1e-6).
+  IpoptCollocationOptions ipopt = DefaultIpoptOptions();
+
+  static IpoptCollocationOptions DefaultIpoptOptions();
+  absl::Status Validate() const;
+};
+
+struct RefinementProblem {
+  StateVector start;                        // the initial trajectory must start here (1e-9)
+  std::vector<InflatedObstacle> obstacles;  // inflated by the robot radius (and any margin)
+  Eigen::Vector2d workspace_min = Eigen::Vector2d::Zero();
+  Eigen::Vector2d workspace_max = Eigen::Vector2d::Zero();
+  Eigen::Vector2d goal_position = Eigen::Vector2d::Zero();
+  double goal_tolerance = 0.0;              // >= 0; 0: the end position exactly
+  std::optional<StateVector> goal_state;    // full goal state (then goal_* are ignored)
+  double safety_margin = 0.02;              // [m] >= 0, at knots and midpoints
+  int edges = 1;                            // the initial trajectory's edges (mesh rule)
+  int intervals = 0;                        // > 0: this N instead of the mesh rule
+};
+
+struct RefinementResult {
+  bool converged = false;   // the last round's Ipopt solve was accepted
+  std::string message;      // why not (empty when converged)
+  Trajectory trajectory;    // re-integrated (the last round's, also on failure if any)
+  double cost = 0.0;        // TrajectoryCost(trajectory)
+  int intervals = 0;        // N
+  int rounds = 0;           // Ipopt solves
+  int iterations = 0;       // Ipopt iterations, all rounds
+  bool ok() const { return converged; }
+};
+
+class TrajectoryRefiner {
+ public:
+  // InvalidArgument for bad options or cost, or a system without second
+  // derivatives. `system` must outlive the refiner.
+  static absl::StatusOr<std::unique_ptr<TrajectoryRefiner>> Create(
+      const System& system, RunningCost cost, TrajectoryRefinerOptions options = {});
+  ~TrajectoryRefiner();
+
+  // InvalidArgument (naming the field) for a malformed problem or initial
+  // trajectory: sizes, non-finite values, a trajectory that breaks the
+  // dynamics/trajectory.h convention, has zero duration or does not start
+  // at problem.start. Otherwise a result: converged or why not.
+  absl::StatusOr<RefinementResult> Refine(const RefinementProblem& problem,
+                                          const Trajectory& initial);
+
+  // The mesh rule's N for a trajectory of `duration` seconds and `edges` edges.
+  int MeshIntervals(double duration, int edges) const;
+
+  // A stop request polled once per Ipopt iteration (ends the refinement).
+  void set_stop_request(std::function<bool()> stop);
+
+  const System& system() const { return system_; }
+  const RunningCost& cost() const { return cost_; }
+  const TrajectoryRefinerOptions& options() const { return options_; }
+
+ private:
+  TrajectoryRefiner(const System& system, RunningCost cost, TrajectoryRefinerOptions options,
+                    std::unique_ptr<IpoptCollocation> solver);
+  absl::Status ValidateInput(const RefinementProblem& problem, const Trajectory& initial) const;
+
+  const System& system_;
+  RunningCost cost_;
+  TrajectoryRefinerOptions options_;
+  std::unique_ptr<IpoptCollocation> solver_;
+};
+
+// The initial trajectory resampled on a mesh of N intervals over [0, tf]
+// (tf = its duration): knot and midpoint states linearly interpolated
+// between its samples, knot controls by its first-order hold. Exposed for
+// tests.
+CollocationGuess ResampleTrajectory(const Trajectory& traj, int intervals);
+
+}  // namespace kinoplan
+
+#endif  // KINOPLAN_STEERING_TRAJECTORY_REFINER_H_
