@@ -57,10 +57,6 @@ absl::StatusOr<RefinedPlan> RefinePlan(const PlanningProblem& problem,
     out.status = absl::StrCat("not refined: ", refiner.status().message());
     return finish(std::move(out));
   }
-  if (edges <= 0) {
-    edges = 1;
-    for (int i = 0; i + 1 < plan.size(); ++i) edges += plan.t[i] == plan.t[i + 1];
-  }
   RefinementProblem rp;
   rp.start = problem.start;
   rp.obstacles = exact.obstacles();
@@ -80,6 +76,7 @@ absl::StatusOr<RefinedPlan> RefinePlan(const PlanningProblem& problem,
     if (!r.ok()) return r.status();  // cannot happen for a validated plan
     out.intervals = r->intervals;
     out.iterations += r->iterations;
+    out.rounds += r->rounds;
     if (!r->ok()) {
       why = absl::StrCat("not refined: Ipopt: ", r->message);
       break;

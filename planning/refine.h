@@ -15,7 +15,8 @@
 //     inflated obstacles and workspace, and the problem's goal (goal_state,
 //     else goal_position within goal_tolerance), safety margin
 //     options.safety_margin, mesh by the refiner's rule from the plan's
-//     duration and `edges` (0: counted as the plan's control jumps + 1).
+//     duration and `edges` (the plan's number of edges; 0: unknown, the
+//     rule then uses the duration only).
 //  3. The refined trajectory is re-simulated and checked with CheckSolution
 //     (options.check: the planner's resolution) against `exact`. Accepted
 //     when it passes and its cost is <= the plan's.
@@ -44,7 +45,7 @@ namespace kinoplan {
 struct RefineOptions {
   TrajectoryRefinerOptions refiner;
   SolutionCheckOptions check;  // the acceptance check (the planner's resolution)
-  double safety_margin = 0.02;  // [m] first attempt's clearance at knots and midpoints
+  double safety_margin = 0.03;  // [m] first attempt's clearance at knots and midpoints
   int retries = 2;              // further attempts after a failed check (>= 0)
   absl::Status Validate() const;
 };
@@ -58,6 +59,7 @@ struct RefinedPlan {
   int intervals = 0;         // N of the accepted (else the last) attempt
   int iterations = 0;        // Ipopt iterations, all attempts and rounds
   int attempts = 0;          // refinement attempts made
+  int rounds = 0;            // Ipopt solves, all attempts
   Trajectory trajectory;     // the refined trajectory, or the plan unchanged
 };
 

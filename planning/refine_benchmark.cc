@@ -55,6 +55,7 @@ void BM_Refine(benchmark::State& state, const std::string& name) {
   state.counters["intervals"] = last.intervals;
   state.counters["iterations"] = last.iterations;
   state.counters["attempts"] = last.attempts;
+  state.counters["rounds"] = last.rounds;
   state.counters["median_ms"] = ms[ms.size() / 2];
   state.SetLabel(last.status);
 }

@@ -179,6 +179,9 @@ class IpoptCollocationImpl {
           "collocation problem: tf_min = ", p.tf_min, ", tf_max = ", p.tf_max,
           " must be 0 (the options') or give 0 < tf_min < tf_max < inf"));
     }
+    if (!(p.state_bound_margin >= 0) || !std::isfinite(p.state_bound_margin)) {
+      return absl::InvalidArgumentError("collocation problem: state_bound_margin must be finite, >= 0");
+    }
     if (p.terminal_indices.empty() && p.path_constraints.empty()) {
       return absl::InvalidArgumentError("collocation problem: no terminal_indices");
     }
@@ -288,7 +291,7 @@ class IpoptCollocationImpl {
       }
       if (c < 0 || result.attempts[c].accepted) return;
       const CollocationGuess g = tried[c];
-      double margin = 0.0, excursion = result.attempts[c].bound_violation;
+      double margin = p.state_bound_margin, excursion = result.attempts[c].bound_violation;
       for (int round = 0; round < options_.max_backoffs && !stopped_now; ++round) {
         margin += 2.0 * excursion;
         if (!std::isfinite(margin)) return;
@@ -301,7 +304,7 @@ class IpoptCollocationImpl {
         excursion = last.bound_violation;
       }
     };
-    for (const CollocationGuess& g : guesses) attempt(g, 0.0);
+    for (const CollocationGuess& g : guesses) attempt(g, p.state_bound_margin);
     backoff();
     const bool all_converged =
         std::all_of(result.attempts.begin(), result.attempts.end(),

@@ -180,6 +180,9 @@ struct CollocationProblem {
   StateVector terminal_state;         // size n; only terminal_indices are used
   int intervals = 0;                  // N of this solve, in [2, 10000]; 0: options.intervals
   double tf_min = 0.0, tf_max = 0.0;  // this solve's final-time bounds; 0: the options'
+  // Finite state bounds of x_1..x_N and the midpoints tightened by this
+  // much from the start (>= 0; the back-off's margin, see below, starts here).
+  double state_bound_margin = 0.0;
   // Not owned; must outlive the solve. Their rows follow the dynamics rows.
   std::vector<const PathConstraint*> path_constraints;
 

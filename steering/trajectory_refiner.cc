@@ -131,6 +131,14 @@ class HalfPlaneConstraint final : public PathConstraint {
   std::vector<char> imposed_;
 };
 
+// The margin at points `spacing` apart that keeps the chord between two
+// of them `margin` clear of a circular arc of radius r (a disc, or a
+// rounded box's corner, r = 0 for a sharp one): the chord's midpoint is
+// sqrt((r + m)^2 - spacing^2 / 4) from the centre when both ends are r + m.
+double ChordMargin(double r, double margin, double spacing) {
+  return std::sqrt((r + margin) * (r + margin) + 0.25 * spacing * spacing) - r;
+}
+
 // Positions at the collocation points of a guess (knots and midpoints, in
 // point order).
 std::vector<Eigen::Vector2d> PointPositions(const System& s, const CollocationGuess& g) {
@@ -182,6 +190,9 @@ absl::Status TrajectoryRefinerOptions::Validate() const {
   if (max_rounds < 1) return bad("max_rounds must be >= 1");
   if (!(round_tolerance >= 0)) return bad("round_tolerance must be >= 0");
   if (!(near_distance > 0)) return bad("near_distance must be > 0");
+  if (!(state_bound_margin >= 0) || !std::isfinite(state_bound_margin)) {
+    return bad("state_bound_margin must be finite and >= 0");
+  }
   if (!(tf_min_factor > 0 && tf_min_factor <= 1)) return bad("tf_min_factor must be in (0, 1]");
   if (!(tf_max_factor >= 1) || !std::isfinite(tf_max_factor)) {
     return bad("tf_max_factor must be finite and >= 1");
@@ -222,22 +233,31 @@ absl::StatusOr<std::unique_ptr<TrajectoryRefiner>> TrajectoryRefiner::Create(
   absl::StatusOr<std::unique_ptr<IpoptCollocation>> solver =
       IpoptCollocation::Create(system, cost, o);
   if (!solver.ok()) return solver.status();
-  return std::unique_ptr<TrajectoryRefiner>(
-      new TrajectoryRefiner(system, std::move(cost), std::move(options), *std::move(solver)));
+  IpoptCollocationOptions w = o;
+  w.mu_init = options.warm_mu_init;
+  w.bound_push = options.warm_bound_push;
+  absl::StatusOr<std::unique_ptr<IpoptCollocation>> warm =
+      IpoptCollocation::Create(system, cost, w);
+  if (!warm.ok()) return warm.status();
+  return std::unique_ptr<TrajectoryRefiner>(new TrajectoryRefiner(
+      system, std::move(cost), std::move(options), *std::move(solver), *std::move(warm)));
 }
 
 TrajectoryRefiner::TrajectoryRefiner(const System& system, RunningCost cost,
                                      TrajectoryRefinerOptions options,
-                                     std::unique_ptr<IpoptCollocation> solver)
+                                     std::unique_ptr<IpoptCollocation> solver,
+                                     std::unique_ptr<IpoptCollocation> warm_solver)
     : system_(system),
       cost_(std::move(cost)),
       options_(std::move(options)),
-      solver_(std::move(solver)) {}
+      solver_(std::move(solver)),
+      warm_solver_(std::move(warm_solver)) {}
 
 TrajectoryRefiner::~TrajectoryRefiner() = default;
 
 void TrajectoryRefiner::set_stop_request(std::function<bool()> stop) {
-  solver_->set_stop_request(std::move(stop));
+  solver_->set_stop_request(stop);
+  warm_solver_->set_stop_request(std::move(stop));
 }
 
 int TrajectoryRefiner::MeshIntervals(double duration, int edges) const {
@@ -307,11 +327,6 @@ absl::StatusOr<RefinementResult> TrajectoryRefiner::Refine(const RefinementProbl
   const PositionVars pv(system_);
 
   CollocationProblem cp;
-  cp.initial_state = p.start;
-  cp.terminal_state = StateVector::Zero(system_.state_dim());
-  cp.intervals = N;
-  cp.tf_min = options_.tf_min_factor * T0;
-  cp.tf_max = options_.tf_max_factor * T0;
   std::vector<std::unique_ptr<PathConstraint>> fixed;  // workspace and goal region
   const Eigen::Vector2d shrink = Eigen::Vector2d::Constant(p.safety_margin);
   fixed.push_back(std::make_unique<WorkspaceConstraint>(pv, p.workspace_min + shrink,
@@ -321,6 +336,8 @@ absl::StatusOr<RefinementResult> TrajectoryRefiner::Refine(const RefinementProbl
   } else if (p.goal_tolerance == 0.0) {
     cp = CollocationProblem::Partial(system_, p.start, p.goal_position);
   } else {
+    cp.initial_state = p.start;
+    cp.terminal_state = StateVector::Zero(system_.state_dim());
     // The end position inside the goal disc, shrunk by what the re-integrated
     // end may differ from the collocation's (max_end_error is 1e-6 for a
     // fixed end; 1e-3 of the tolerance leaves three orders more).
@@ -333,6 +350,7 @@ absl::StatusOr<RefinementResult> TrajectoryRefiner::Refine(const RefinementProbl
   cp.intervals = N;
   cp.tf_min = options_.tf_min_factor * T0;
   cp.tf_max = options_.tf_max_factor * T0;
+  cp.state_bound_margin = options_.state_bound_margin;
 
   RefinementResult result;
   result.intervals = N;
@@ -346,6 +364,13 @@ absl::StatusOr<RefinementResult> TrajectoryRefiner::Refine(const RefinementProbl
   for (int round = 0; round < options_.max_rounds; ++round) {
     // The obstacle constraints of this round, from the current positions.
     const std::vector<Eigen::Vector2d> where = PointPositions(system_, guess);
+    // The spacing of each point to its neighbours, for the chord margin.
+    std::vector<double> spacing(num_points, 0.0);
+    for (int j = 0; j + 1 < num_points; ++j) {
+      const double s = (where[j + 1] - where[j]).norm();
+      spacing[j] = std::max(spacing[j], s);
+      spacing[j + 1] = std::max(spacing[j + 1], s);
+    }
     std::vector<std::unique_ptr<PathConstraint>> obstacles;
     for (const InflatedObstacle& o : p.obstacles) {
       if (o.kind == InflatedObstacle::Kind::kDisc) {
@@ -356,7 +381,9 @@ absl::StatusOr<RefinementResult> TrajectoryRefiner::Refine(const RefinementProbl
           any |= near[j] != 0;
         }
         if (!any) continue;
-        const double r = o.radius + p.safety_margin;
+        double s = 0.0;
+        for (int j = 0; j < num_points; ++j) s = near[j] ? std::max(s, spacing[j]) : s;
+        const double r = o.radius + ChordMargin(o.radius, p.safety_margin, s);
         obstacles.push_back(std::make_unique<SquaredDistanceConstraint>(pv, o.center, r * r, kInf,
                                                                         std::move(near)));
       } else {
@@ -365,7 +392,9 @@ absl::StatusOr<RefinementResult> TrajectoryRefiner::Refine(const RefinementProbl
           const DistanceDerivatives d = o.SignedDistance(where[j]);
           if (d.value >= options_.near_distance) continue;
           // d(p0) + n . (p - p0) >= margin  <=>  n . p >= margin - d(p0) + n . p0.
-          plane->Set(j, d.gradient, p.safety_margin - d.value + d.gradient.dot(where[j]));
+          plane->Set(j, d.gradient,
+                     ChordMargin(o.radius, p.safety_margin, spacing[j]) - d.value +
+                         d.gradient.dot(where[j]));
         }
         if (plane->any()) obstacles.push_back(std::move(plane));
       }
@@ -373,7 +402,8 @@ absl::StatusOr<RefinementResult> TrajectoryRefiner::Refine(const RefinementProbl
     cp.path_constraints.clear();
     for (const auto& c : fixed) cp.path_constraints.push_back(c.get());
     for (const auto& c : obstacles) cp.path_constraints.push_back(c.get());
-    absl::StatusOr<CollocationResult> r = solver_->SolveFrom(cp, {guess});
+    absl::StatusOr<CollocationResult> r =
+        (round == 0 ? solver_ : warm_solver_)->SolveFrom(cp, {guess});
     if (!r.ok()) return r.status();
     ++result.rounds;
     for (const CollocationAttempt& a : r->attempts) result.iterations += a.iterations;
@@ -384,7 +414,6 @@ absl::StatusOr<RefinementResult> TrajectoryRefiner::Refine(const RefinementProbl
     }
     best = *r;
     guess = r->knots;
-    guess.xm = r->knots.xm;
     // Another round when a point now violates an obstacle it was not
     // constrained against, or (boxes) while the half-planes still move.
     bool violated = false;

@@ -93,8 +93,17 @@ struct TrajectoryRefinerOptions {
   int max_intervals = 400;          // >= min_intervals, <= 10000
   // Rounds of half-plane re-linearisation.
   int max_rounds = 8;               // >= 1
-  double round_tolerance = 1e-9;    // relative cost change that ends them (>= 0)
+  double round_tolerance = 1e-6;    // relative cost change that ends them (>= 0)
+  // Ipopt's mu_init and bound_push for the rounds after the first, which
+  // start from the previous round's optimum (the first uses ipopt's).
+  double warm_mu_init = 1e-5;
+  double warm_bound_push = 1e-6;
   double near_distance = 1.5;       // [m] obstacles imposed at points closer than this (> 0)
+  // Finite state bounds tightened by this much at the collocation points
+  // (the re-integrated state overshoots a bound it rides between them by
+  // ~1e-5; without it every such solve is repeated by the collocation's
+  // bound back-off).
+  double state_bound_margin = 1e-4;  // >= 0
   // Final time bounds relative to the initial duration.
   double tf_min_factor = 0.05;      // in (0, 1]
   double tf_max_factor = 5.0;       // >= 1
@@ -158,13 +167,15 @@ class TrajectoryRefiner {
 
  private:
   TrajectoryRefiner(const System& system, RunningCost cost, TrajectoryRefinerOptions options,
-                    std::unique_ptr<IpoptCollocation> solver);
+                    std::unique_ptr<IpoptCollocation> solver,
+                    std::unique_ptr<IpoptCollocation> warm_solver);
   absl::Status ValidateInput(const RefinementProblem& problem, const Trajectory& initial) const;
 
   const System& system_;
   RunningCost cost_;
   TrajectoryRefinerOptions options_;
-  std::unique_ptr<IpoptCollocation> solver_;
+  std::unique_ptr<IpoptCollocation> solver_;       // the first round
+  std::unique_ptr<IpoptCollocation> warm_solver_;  // later rounds (warm_mu_init)
 };
 
 // The initial trajectory resampled on a mesh of N intervals over [0, tf]
