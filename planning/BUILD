@@ -348,6 +348,7 @@ cc_test(
         ":refine_test_util",
         ":solution_check",
         "//dynamics:trajectory",
+        "//steering:trajectory_refiner",
         "//third_party:gtest_main",
     ],
 )

@@ -366,7 +366,7 @@ absl::StatusOr<RefinementResult> TrajectoryRefiner::Refine(const RefinementProbl
     const std::vector<Eigen::Vector2d> where = PointPositions(system_, guess);
     // The spacing of each point to its neighbours, for the chord margin.
     std::vector<double> spacing(num_points, 0.0);
-    for (int j = 0; j + 1 < num_points; ++j) {
+    for (int j = 0; j + 1 < num_points && options_.chord_margin; ++j) {
       const double s = (where[j + 1] - where[j]).norm();
       spacing[j] = std::max(spacing[j], s);
       spacing[j + 1] = std::max(spacing[j + 1], s);

@@ -42,6 +42,15 @@
 //    of the problem with the true rounded boxes (a point's half-plane is
 //    then tangent to the box at the nearest point, where the true
 //    constraint's gradient is n).
+//  - Chord margin: the constraints hold at points; between two points s
+//    apart the path is close to their chord, which passes
+//    sqrt((r + m)^2 - s^2 / 4) from the centre of an arc of radius r (a
+//    disc, or a rounded box's corner: r = the inflation, 0 for a robot of
+//    radius 0 at a sharp corner) whose points are r + m away. So each point
+//    gets the margin m' = sqrt((r + m)^2 + s^2 / 4) - r, s = the larger
+//    distance to its neighbouring points in the current round: the chords
+//    then keep m. (On circles of radius ~1 this adds ~s^2 / 8; at the walls'
+//    sharp corners ~s / 2, ~0.1 m at the default mesh.)
 //  - Only obstacles within near_distance of a point's current position (by
 //    signed distance) are imposed at that point; after each round every
 //    point is re-checked against all obstacles and the rounds continue
@@ -99,6 +108,10 @@ struct TrajectoryRefinerOptions {
   double warm_mu_init = 1e-5;
   double warm_bound_push = 1e-6;
   double near_distance = 1.5;       // [m] obstacles imposed at points closer than this (> 0)
+  // Grow each point's obstacle margin so that the chord to its neighbours
+  // keeps the margin from a circular arc (see "Obstacles" above). Off, the
+  // walls' sharp corners are cut between points at the default mesh.
+  bool chord_margin = true;
   // Finite state bounds tightened by this much at the collocation points
   // (the re-integrated state overshoots a bound it rides between them by
   // ~1e-5; without it every such solve is repeated by the collocation's

@@ -1,0 +1,157 @@
+#include "planning/refine.h"
+
+#include <cmath>
+#include <string>
+
+#include "dynamics/trajectory.h"
+#include "gtest/gtest.h"
+#include "planning/refine_test_util.h"
+#include "planning/solution_check.h"
+
+namespace kinoplan {
+namespace {
+
+std::unique_ptr<StoredPlan> Load(const std::string& name) {
+  return LoadStoredPlan("planning/testdata/plans/" + name + "_fmt_pff_1000_seed1.json");
+}
+
+// The local optima an independent optimizer (SciPy SLSQP, trapezoidal
+// N = 80, obstacles + 0.03 m) reached from the same plans (issue 16).
+struct Reference {
+  const char* name;
+  double optimum;
+};
+
+class RefineStoredPlanTest : public ::testing::TestWithParam<Reference> {};
+
+TEST_P(RefineStoredPlanTest, RefinedPassesTheCheckCostsLessAndReachesTheReference) {
+  const std::unique_ptr<StoredPlan> p = Load(GetParam().name);
+  ASSERT_TRUE(CheckSolution(p->problem, *p->exact, p->plan, p->cost).ok());
+  absl::StatusOr<RefinedPlan> r = RefinePlan(p->problem, *p->exact, p->plan);
+  ASSERT_TRUE(r.ok()) << r.status();
+  EXPECT_TRUE(r->applied) << r->status;
+  EXPECT_EQ(r->status, "refined");
+  EXPECT_NEAR(r->cost_before, p->cost, 1e-9 * p->cost);
+  // Never invalid, never worse.
+  const absl::Status check = CheckSolution(p->problem, *p->exact, r->trajectory, r->cost_after);
+  EXPECT_TRUE(check.ok()) << check;
+  EXPECT_LE(r->cost_after, r->cost_before);
+  EXPECT_EQ(r->cost_after, TrajectoryCost(p->problem.cost, r->trajectory));
+  // Within 1.5 % of the independent optimum (or below it).
+  EXPECT_LE(r->cost_after, 1.015 * GetParam().optimum)
+      << GetParam().name << ": " << r->cost_before << " -> " << r->cost_after;
+  EXPECT_GT(r->intervals, 0);
+  EXPECT_GT(r->iterations, 0);
+  EXPECT_GT(r->time_s, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(ShippedScenarios, RefineStoredPlanTest,
+                         ::testing::Values(Reference{"di_walls", 22.94},
+                                           Reference{"car_forest", 15.53},
+                                           Reference{"car_walls", 19.56}),
+                         [](const ::testing::TestParamInfo<Reference>& info) {
+                           return std::string(info.param.name);
+                         });
+
+TEST(RefinePlanTest, DiForestIsRefinedAndChecked) {
+  const std::unique_ptr<StoredPlan> p = Load("di_forest");
+  absl::StatusOr<RefinedPlan> r = RefinePlan(p->problem, *p->exact, p->plan);
+  ASSERT_TRUE(r.ok()) << r.status();
+  ASSERT_TRUE(r->applied) << r->status;
+  EXPECT_TRUE(CheckSolution(p->problem, *p->exact, r->trajectory, r->cost_after).ok());
+  EXPECT_LT(r->cost_after, 0.8 * r->cost_before);
+}
+
+TEST(RefinePlanTest, RefiningARefinedTrajectoryIsAFixedPoint) {
+  // At the refiner level with the same mesh (RefinePlan's mesh rule would
+  // pick a new N for the shorter duration, a different discretisation).
+  for (const std::string name : {"di_walls", "car_walls"}) {
+    const std::unique_ptr<StoredPlan> p = Load(name);
+    auto refiner = TrajectoryRefiner::Create(*p->system, p->problem.cost);
+    ASSERT_TRUE(refiner.ok());
+    RefinementProblem rp;
+    rp.start = p->problem.start;
+    rp.obstacles = p->exact->obstacles();
+    rp.workspace_min = p->exact->workspace_min();
+    rp.workspace_max = p->exact->workspace_max();
+    rp.goal_position = p->problem.goal_position;
+    rp.goal_tolerance = p->problem.goal_tolerance;
+    rp.safety_margin = 0.03;
+    absl::StatusOr<RefinementResult> once = (*refiner)->Refine(rp, p->plan);
+    ASSERT_TRUE(once.ok() && once->ok());
+    rp.intervals = once->intervals;
+    absl::StatusOr<RefinementResult> twice = (*refiner)->Refine(rp, once->trajectory);
+    ASSERT_TRUE(twice.ok() && twice->ok()) << (twice.ok() ? twice->message : "");
+    EXPECT_LT(std::abs(twice->cost - once->cost), 1e-6 * once->cost)
+        << name << ": " << once->cost << " then " << twice->cost;
+  }
+}
+
+TEST(RefinePlanTest, WhenIpoptFailsThePlanIsReturnedUnchangedWithTheReason) {
+  const std::unique_ptr<StoredPlan> p = Load("car_forest");
+  RefineOptions o;
+  o.refiner.ipopt.max_iterations = 2;
+  absl::StatusOr<RefinedPlan> r = RefinePlan(p->problem, *p->exact, p->plan, 0, o);
+  ASSERT_TRUE(r.ok()) << r.status();
+  EXPECT_FALSE(r->applied);
+  EXPECT_NE(r->status.find("Ipopt"), std::string::npos) << r->status;
+  EXPECT_EQ(r->cost_after, r->cost_before);
+  EXPECT_EQ(r->trajectory.t, p->plan.t);
+  EXPECT_EQ(r->trajectory.x, p->plan.x);
+  EXPECT_EQ(r->trajectory.u, p->plan.u);
+}
+
+TEST(RefinePlanTest, ACoarseMeshIsRetriedFinerAndNeverReturnsAnUncheckedTrajectory) {
+  // A coarse mesh without any margin (no chord margin either): the curve
+  // between knots and midpoints cuts the walls' corners; the retries double
+  // mesh and margin.
+  const std::unique_ptr<StoredPlan> p = Load("di_walls");
+  RefineOptions o;
+  o.refiner.min_intervals = 30;
+  o.refiner.max_intervals = 30;
+  o.refiner.intervals_per_edge = 0;
+  o.refiner.chord_margin = false;
+  o.safety_margin = 0.0;
+  o.retries = 3;
+  absl::StatusOr<RefinedPlan> r = RefinePlan(p->problem, *p->exact, p->plan, 0, o);
+  ASSERT_TRUE(r.ok()) << r.status();
+  EXPECT_GT(r->attempts, 1) << r->status;
+  EXPECT_TRUE(CheckSolution(p->problem, *p->exact, r->trajectory, r->cost_after).ok());
+  EXPECT_LE(r->cost_after, r->cost_before);
+  if (!r->applied) {
+    EXPECT_EQ(r->trajectory.x, p->plan.x);
+    EXPECT_NE(r->status.find("not refined"), std::string::npos);
+  }
+}
+
+TEST(RefinePlanTest, BadPlansAreInvalidArguments) {
+  const std::unique_ptr<StoredPlan> p = Load("di_walls");
+  const auto message = [&](const Trajectory& plan) {
+    absl::StatusOr<RefinedPlan> r = RefinePlan(p->problem, *p->exact, plan);
+    EXPECT_EQ(r.status().code(), absl::StatusCode::kInvalidArgument);
+    return std::string(r.status().message());
+  };
+  Trajectory moved = p->plan;
+  for (StateVector& x : moved.x) x[0] += 0.01;
+  EXPECT_NE(message(moved).find("x[0] is not problem.start"), std::string::npos);
+  Trajectory nan = p->plan;
+  nan.u[10][0] = std::nan("");
+  EXPECT_NE(message(nan).find("plan"), std::string::npos);
+  Trajectory sizes = p->plan;
+  sizes.x.pop_back();
+  EXPECT_NE(message(sizes).find("plan"), std::string::npos);
+  Trajectory pushed = p->plan;  // consistent sizes, but no longer its own re-simulation
+  pushed.u[20][1] += 0.5;
+  EXPECT_NE(message(pushed).find("solution check"), std::string::npos);
+  PlanningProblem no_system = p->problem;
+  no_system.system = nullptr;
+  EXPECT_EQ(RefinePlan(no_system, *p->exact, p->plan).status().code(),
+            absl::StatusCode::kInvalidArgument);
+  RefineOptions bad;
+  bad.safety_margin = -1;
+  EXPECT_EQ(RefinePlan(p->problem, *p->exact, p->plan, 0, bad).status().code(),
+            absl::StatusCode::kInvalidArgument);
+}
+
+}  // namespace
+}  // namespace kinoplan
