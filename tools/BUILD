@@ -146,6 +146,7 @@ cc_library(
         "//learning:car_model",
         "//planning:planner",
         "//planning:planner_registry",
+        "//planning:refine",
         "//planning:setup",
         "//third_party:absl_status",
         "//third_party:absl_strings",

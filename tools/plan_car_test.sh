@@ -2,7 +2,8 @@
 # FMT*PFF plans the car with the shipped learned steering (//models:car, the
 # default of --model_dir): on car_forest and car_walls the plan is
 # solved and passes the independent solution check (re-simulation, collisions
-# at 0.01 s, goal tolerance, no gaps, cost = integral); the same seed gives
+# at 0.01 s, goal tolerance, no gaps, cost = integral) after the default
+# refinement, which lowered its cost; the same seed gives
 # the same result.json (timings aside); a missing model directory and a cost
 # the models were not trained for exit 2 with a message.
 #   plan_car_test.sh PLAN CAR_FOREST CAR_WALLS
@@ -26,9 +27,12 @@ gx, gy = (19, 19) if sys.argv[3] == "car_forest" else (3, 18)
 assert ((x[-1][0] - gx) ** 2 + (x[-1][1] - gy) ** 2) ** 0.5 <= 0.3
 assert all(abs(s[3]) <= 2 + 1e-9 for s in x), "speed limit"
 assert all(abs(c) <= 2 + 1e-12 for u in a["solution"]["u"] for c in u), "control limits"
+f = a["refinement"]
+assert f["applied"] is True, f
+assert a["cost"] == f["cost_after"] <= f["cost_before"], f
 for r in (a, b):
     r.pop("timing", None); r.pop("planning_time_s", None); r.pop("anytime", None)
-    r.pop("out", None)
+    r.pop("out", None); r["refinement"].pop("time_s", None)
 assert a == b, "same seed, different result"
 print(sys.argv[3], "cost", a["cost"], "tree", a["tree_size"])
 PY

@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "absl/strings/str_cat.h"
+#include "planning/planner.h"
 #include "learning/car_model.h"
 
 namespace kinoplan {
@@ -76,8 +77,28 @@ nlohmann::json TrajectoryJson(const Trajectory& traj) {
   return {{"t", t}, {"x", x}, {"u", u}};
 }
 
+absl::StatusOr<PlanOutcome> PlanAndRefine(const PlanningSetup& setup, Planner& planner,
+                                          const Termination& termination, bool refine) {
+  PlanOutcome out;
+  out.result = planner.Solve(setup.problem(), termination);
+  if (!refine || !out.result.solved()) return out;
+  int edges = 0;  // the solution's edges: the goal node's depth
+  for (int v = out.result.goal_node; v > 0; v = out.result.tree.node(v).parent) ++edges;
+  const internal::Stopwatch watch;
+  absl::StatusOr<RefinedPlan> refined =
+      RefinePlan(setup.problem(), setup.exact_checker(), out.result.solution, edges);
+  out.refine_s = watch.Seconds();
+  if (!refined.ok()) {
+    return absl::InternalError(absl::StrCat("refinement refused the planner's solution: ",
+                                            refined.status().message()));
+  }
+  out.refinement = *std::move(refined);
+  return out;
+}
+
 nlohmann::json ResultJson(const PlanRequest& request, const Scenario& scenario,
-                          const PlannerResult& r, const absl::Status& check) {
+                          const PlanOutcome& outcome, const absl::Status& check) {
+  const PlannerResult& r = outcome.result;
   nlohmann::json j;
   j["format"] = "kinoplan.result/1";
   j["scenario"] = scenario.name;
@@ -89,9 +110,19 @@ nlohmann::json ResultJson(const PlanRequest& request, const Scenario& scenario,
   j["status"] = PlannerStatusName(r.status);
   j["message"] = r.message;
   j["solved"] = r.solved();
-  j["cost"] = r.solved() ? nlohmann::json(r.cost) : nlohmann::json(nullptr);
+  j["cost"] = r.solved() ? nlohmann::json(outcome.cost()) : nlohmann::json(nullptr);
   j["tree_size"] = r.tree.size();
-  j["solution"] = TrajectoryJson(r.solution);
+  j["solution"] = TrajectoryJson(outcome.solution());
+  if (outcome.refinement) {
+    const RefinedPlan& f = *outcome.refinement;
+    j["refinement"] = {{"applied", f.applied},          {"status", f.status},
+                       {"cost_before", f.cost_before},  {"cost_after", f.cost_after},
+                       {kRefinementTimingKey, f.time_s}, {"intervals", f.intervals},
+                       {"iterations", f.iterations},    {"attempts", f.attempts}};
+    if (f.applied) j["raw_solution"] = TrajectoryJson(r.solution);
+  } else {
+    j["refinement"] = {{"applied", false}, {"status", r.solved() ? "off" : "not solved"}};
+  }
   j["solution_check"] = r.solved() ? (check.ok() ? std::string("ok") : std::string(check.message()))
                                    : std::string("not solved");
   nlohmann::json anytime = nlohmann::json::array();
@@ -115,10 +146,11 @@ nlohmann::json ResultJson(const PlanRequest& request, const Scenario& scenario,
                    {"rewires", s.rewires},
                    {"goal_connections", s.goal_connections}};
   // Timings: the only fields that differ between identical runs.
-  j["planning_time_s"] = s.total_s;
+  j["planning_time_s"] = outcome.total_s();  // planning + refinement
   j["timing"] = {{"segcost_s", s.segcost_s},     {"steer_s", s.steer_s},
                  {"neighbor_s", s.neighbor_s},   {"collision_s", s.collision_s},
-                 {"total_s", s.total_s},         {"anytime_time_s", anytime_times}};
+                 {"total_s", s.total_s},         {"refine_s", outcome.refine_s},
+                 {"anytime_time_s", anytime_times}};
   return j;
 }
 

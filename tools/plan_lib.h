@@ -19,6 +19,7 @@
 
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -28,6 +29,7 @@
 #include "collision/scenario.h"
 #include "planning/planner.h"
 #include "planning/planner_registry.h"
+#include "planning/refine.h"
 #include "planning/setup.h"
 
 namespace kinoplan {
@@ -54,12 +56,46 @@ absl::StatusOr<std::unique_ptr<Planner>> MakePlanner(const PlanRequest& request)
 absl::StatusOr<std::unique_ptr<PlanningSetup>> MakeToolSetup(const Scenario& scenario,
                                                              const std::string& model_dir_flag);
 
-nlohmann::json TrajectoryJson(const Trajectory& traj);
-nlohmann::json ResultJson(const PlanRequest& request, const Scenario& scenario,
-                          const PlannerResult& result, const absl::Status& check);
+// A plan as the tools hand it out: the planner's result and, when
+// refinement was asked for and the planner solved, the verified refinement
+// of its solution (planning/refine.h: locally optimal with Ipopt, accepted
+// only when it passes CheckSolution and costs no more; otherwise the
+// planner's solution unchanged, with the reason).
+struct PlanOutcome {
+  PlannerResult result;                   // the planner's raw output
+  std::optional<RefinedPlan> refinement;  // set when refinement ran
+  double refine_s = 0.0;                  // wall time of the refinement
 
-// The keys of ResultJson holding timings (removed to compare two runs).
+  // The trajectory handed to the user and its true cost: the refined one
+  // when refinement was applied, else the planner's.
+  const Trajectory& solution() const {
+    return refinement && refinement->applied ? refinement->trajectory : result.solution;
+  }
+  double cost() const {
+    return refinement && refinement->applied ? refinement->cost_after : result.cost;
+  }
+  // Planning plus refinement.
+  double total_s() const { return result.stats.total_s + refine_s; }
+};
+
+// Solves `setup`'s problem with `planner`, then refines the solution when
+// `refine` (and the planner solved). InvalidArgument only for a refinement
+// input the planner should never produce (a bug: the tools report it).
+absl::StatusOr<PlanOutcome> PlanAndRefine(const PlanningSetup& setup, Planner& planner,
+                                          const Termination& termination, bool refine);
+
+nlohmann::json TrajectoryJson(const Trajectory& traj);
+// result.json of one plan: `cost` and `solution` are the final ones
+// (PlanOutcome::cost / solution); `refinement` says what refinement did
+// ({"applied": false, "status": "off"} when not asked), and `raw_solution`
+// holds the planner's own solution when the refined one replaced it.
+nlohmann::json ResultJson(const PlanRequest& request, const Scenario& scenario,
+                          const PlanOutcome& outcome, const absl::Status& check);
+
+// The keys of ResultJson holding timings (removed to compare two runs), and
+// the timing inside "refinement".
 inline constexpr const char* kTimingKeys[] = {"planning_time_s", "timing"};
+inline constexpr const char* kRefinementTimingKey = "time_s";
 
 // `path` resolved against $BUILD_WORKING_DIRECTORY when relative and set
 // (bazel run runs tools inside the runfiles tree).

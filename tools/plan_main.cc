@@ -36,6 +36,10 @@ ABSL_FLAG(double, collision_resolution, 0.01,
           "(for measurements)");
 ABSL_FLAG(std::string, model_dir, "", "learned steering models (systems that need them)");
 ABSL_FLAG(std::string, out, "", "output directory for result.json and plan.svg");
+ABSL_FLAG(bool, refine, true,
+          "make the solution locally optimal with Ipopt (planning/refine.h); the refined "
+          "trajectory is kept only when it passes the independent check and costs no more; "
+          "--refine=false: the planner's raw output");
 
 namespace kinoplan {
 namespace {
@@ -88,35 +92,51 @@ int PlanMain(int argc, char** argv, const std::string& fixed_planner) {
   absl::StatusOr<std::unique_ptr<Planner>> planner = MakePlanner(req);
   if (!planner.ok()) return Bad(std::string(planner.status().message()));
 
-  const PlannerResult result = (*planner)->Solve((*setup)->problem(), req.MakeTermination());
+  absl::StatusOr<PlanOutcome> outcome =
+      PlanAndRefine(**setup, **planner, req.MakeTermination(), absl::GetFlag(FLAGS_refine));
+  if (!outcome.ok()) {
+    std::cerr << "BUG: " << outcome.status().message() << "\n";
+    return 1;
+  }
+  const PlannerResult& result = outcome->result;
   if (result.status == PlannerStatus::kInvalidInput) {
     return Bad(absl::StrCat(scenario_path, ": ", result.message));
   }
+  // The independent check of what the user gets (refined or raw).
   absl::Status check = absl::OkStatus();
   if (result.solved()) {
-    check =
-        CheckSolution((*setup)->problem(), (*setup)->exact_checker(), result.solution, result.cost);
+    check = CheckSolution((*setup)->problem(), (*setup)->exact_checker(), outcome->solution(),
+                          outcome->cost());
   }
 
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
   if (ec) return Bad(absl::StrCat("--out: cannot create ", out, ": ", ec.message()));
-  const nlohmann::json j = ResultJson(req, *scenario, result, check);
+  const nlohmann::json j = ResultJson(req, *scenario, *outcome, check);
   if (absl::Status s = WriteFileAtomically(out + "/result.json", j.dump(1) + "\n"); !s.ok()) {
     return Bad(std::string(s.message()));
   }
-  const std::string title =
+  const bool refined = outcome->refinement && outcome->refinement->applied;
+  std::string title =
       absl::StrFormat("%s  %s  n=%d seed=%d  %s  cost %.4g  %.3g s", scenario->name, req.planner,
                       req.config.samples, req.config.seed, PlannerStatusName(result.status),
-                      result.cost, result.stats.total_s);
-  if (absl::Status s = WriteFileAtomically(out + "/plan.svg",
-                                           PlanSvg(*scenario, (*setup)->system(), result, title));
+                      outcome->cost(), outcome->total_s());
+  if (refined) absl::StrAppendFormat(&title, "  (planner %.4g, refined)", result.cost);
+  if (absl::Status s = WriteFileAtomically(
+          out + "/plan.svg", PlanSvg(*scenario, (*setup)->system(), result, title,
+                                     refined ? &outcome->solution() : nullptr));
       !s.ok()) {
     return Bad(std::string(s.message()));
   }
   std::printf("%s: %s, cost %.6g, time %.4f s, tree %d nodes, r = %.4g -> %s\n",
-              req.planner.c_str(), PlannerStatusName(result.status), result.cost,
-              result.stats.total_s, result.tree.size(), result.radius, out.c_str());
+              req.planner.c_str(), PlannerStatusName(result.status), outcome->cost(),
+              outcome->total_s(), result.tree.size(), result.radius, out.c_str());
+  if (outcome->refinement) {
+    const RefinedPlan& f = *outcome->refinement;
+    std::fprintf(stderr, "refinement: %s, cost %.6g -> %.6g, %.3f s, N = %d, %d Ipopt iterations\n",
+                 f.status.c_str(), f.cost_before, f.cost_after, f.time_s, f.intervals,
+                 f.iterations);
+  }
   if (!check.ok()) {
     std::cerr << "BUG: the solution failed the independent check: " << check.message() << "\n";
     return 1;

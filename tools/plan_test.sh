@@ -13,13 +13,18 @@ expect_rc() {  # expected_rc command...
 }
 
 # A solved plan: result.json with the documented fields, a checked solution, plan.svg.
-expect_rc 0 "$PLAN" --scenario="$FOREST" --planner=fmt_pff --samples=400 --seed=3 --out="$T/a"
+# --refine=false: the planner's own output (the refined default is tested below).
+expect_rc 0 "$PLAN" --scenario="$FOREST" --planner=fmt_pff --samples=400 --seed=3 --refine=false \
+  --out="$T/a"
 python3 - "$T/a/result.json" <<'PY'
 import json, sys
 j = json.load(open(sys.argv[1]))
 for k in ["scenario", "planner", "seed", "samples", "solved", "cost", "planning_time_s",
-          "tree_size", "solution", "status", "message", "radius", "counters", "timing"]:
+          "tree_size", "solution", "status", "message", "radius", "counters", "timing",
+          "refinement"]:
     assert k in j, k
+assert j["refinement"] == {"applied": False, "status": "off"}, j["refinement"]
+assert "raw_solution" not in j
 assert j["solved"] is True and j["status"] == "solved", j["status"]
 assert j["solution_check"] == "ok", j["solution_check"]
 assert j["scenario"] == "di_forest" and j["planner"] == "fmt_pff" and j["seed"] == 3
@@ -36,17 +41,47 @@ PY
 grep -q "<polyline" "$T/a/plan.svg" || fail "plan.svg has no polylines"
 grep -q "#e0201b" "$T/a/plan.svg" || fail "plan.svg has no solution colour"
 
+# The default refines: the final cost is the refined one, never above the
+# planner's, and what is written passed the independent check; the raw
+# solution is kept beside it; plan.svg draws both.
+expect_rc 0 "$PLAN" --scenario="$FOREST" --planner=fmt_pff --samples=400 --seed=3 --out="$T/r"
+python3 - "$T/a/result.json" "$T/r/result.json" <<'PY'
+import json, sys
+raw, ref = (json.load(open(p)) for p in sys.argv[1:])
+f = ref["refinement"]
+for k in ["applied", "status", "cost_before", "cost_after", "time_s", "intervals", "iterations"]:
+    assert k in f, k
+assert f["applied"] is True and f["status"] == "refined", f
+assert abs(f["cost_before"] - raw["cost"]) <= 1e-9 * raw["cost"], (f["cost_before"], raw["cost"])
+assert ref["cost"] == f["cost_after"] < raw["cost"], (ref["cost"], raw["cost"])
+assert ref["solution_check"] == "ok", ref["solution_check"]
+assert ref["raw_solution"] == raw["solution"]
+assert ref["solution"] != raw["solution"]
+assert ref["planning_time_s"] >= ref["timing"]["refine_s"] > 0, "planning time includes the refinement"
+t = ref["solution"]["t"]
+assert all(b - a <= 0.05 + 1e-12 for a, b in zip(t, t[1:]))
+PY
+grep -q "#1f3fbf" "$T/r/plan.svg" || fail "plan.svg has no refined solution"
+grep -q "#e0201b" "$T/r/plan.svg" || fail "plan.svg has no planner solution"
+
 # Determinism: identical apart from the timing fields.
-expect_rc 0 "$PLAN" --scenario="$FOREST" --planner=fmt_pff --samples=400 --seed=3 --out="$T/b"
-expect_rc 0 "$PLAN" --scenario="$FOREST" --planner=fmt_pff --samples=400 --seed=4 --out="$T/c"
-python3 - "$T/a/result.json" "$T/b/result.json" "$T/c/result.json" <<'PY'
+expect_rc 0 "$PLAN" --scenario="$FOREST" --planner=fmt_pff --samples=400 --seed=3 --refine=false \
+  --out="$T/b"
+expect_rc 0 "$PLAN" --scenario="$FOREST" --planner=fmt_pff --samples=400 --seed=4 --refine=false \
+  --out="$T/c"
+expect_rc 0 "$PLAN" --scenario="$FOREST" --planner=fmt_pff --samples=400 --seed=3 --out="$T/r2"
+python3 - "$T/a/result.json" "$T/b/result.json" "$T/c/result.json" "$T/r/result.json" \
+  "$T/r2/result.json" <<'PY'
 import json, sys
 def strip(p):
     j = json.load(open(p))
     for k in ["planning_time_s", "timing"]:
         del j[k]
+    j["refinement"].pop("time_s", None)
     return j
-a, b, c = (strip(p) for p in sys.argv[1:])
+r, r2 = strip(sys.argv[4]), strip(sys.argv[5])
+assert r == r2, "refinement must be deterministic too"
+a, b, c = (strip(p) for p in sys.argv[1:4])
 assert a == b, "same inputs and seed must give the same result.json"
 assert a["solution"] != c["solution"], "another seed should give another plan"
 PY

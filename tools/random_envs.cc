@@ -4,7 +4,7 @@
 //   random_envs --system=kinematic_car|double_integrator_2d --count=50 --seed=S
 //               --samples=N --planner=fmt_pff [--time_limit=S] [--model_dir=DIR]
 //               [--min_obstacles=8 --max_obstacles=16 --box_probability=0 ...]
-//               [--grid=3] --out=DIR
+//               [--refine] [--grid=3] --out=DIR
 //
 // Environment i is GenerateRandomScenario(options, seed, i) and is planned
 // with its own planner seed PlannerSeed(seed, i) = seed * 100000 + i (mod
@@ -17,7 +17,9 @@
 //
 // Writes (atomically) into DIR:
 //   envs.csv          index,name,status,solved,check_ok,cost,time_s,tree_size,
-//                     planner_seed (rewritten after every environment)
+//                     planner_seed,raw_cost,refined,refine_s (rewritten after
+//                     every environment; with --refine, cost and time_s are
+//                     after refinement, raw_cost the planner's)
 //   summary.json      the run's options, the figures of the last line, the
 //                     failures with their reasons and the command to re-run one
 //   scenarios/env_NNN.json  each environment (re-run with //tools:plan
@@ -82,6 +84,9 @@ ABSL_FLAG(double, box_probability, kDefaults.box_probability,
 ABSL_FLAG(double, min_circle_radius, kDefaults.min_circle_radius, "smallest circle radius");
 ABSL_FLAG(double, max_circle_radius, kDefaults.max_circle_radius, "largest circle radius");
 ABSL_FLAG(double, robot_radius, kDefaults.robot_radius, "robot radius");
+ABSL_FLAG(bool, refine, false,
+          "also refine every solution (planning/refine.h, as plan --refine): cost is then the "
+          "refined one, raw_cost the planner's");
 ABSL_FLAG(int, grid, 3, "the picture shows the first grid x grid environments");
 ABSL_FLAG(std::string, out, "", "output directory");
 
@@ -102,8 +107,11 @@ struct EnvResult {
   bool check_ok = false;  // meaningful when solved
   std::string check_message;
   std::string planner_message;
-  double cost = std::numeric_limits<double>::quiet_NaN();
-  double time_s = 0.0;
+  double cost = std::numeric_limits<double>::quiet_NaN();      // final (refined when applied)
+  double raw_cost = std::numeric_limits<double>::quiet_NaN();  // the planner's
+  bool refined = false;                                        // refinement applied
+  double refine_s = 0.0;
+  double time_s = 0.0;                                         // planning + refinement
   int tree_size = 0;
   uint64_t planner_seed = 0;
   bool success() const { return solved && check_ok; }
@@ -124,12 +132,16 @@ nlohmann::json NumberOrNull(double v) {
 }
 
 std::string Csv(const std::vector<EnvResult>& results) {
-  std::string s = "index,name,status,solved,check_ok,cost,time_s,tree_size,planner_seed\n";
+  std::string s =
+      "index,name,status,solved,check_ok,cost,time_s,tree_size,planner_seed,raw_cost,refined,"
+      "refine_s\n";
   for (const EnvResult& r : results) {
-    absl::StrAppendFormat(&s, "%d,%s,%s,%d,%d,%s,%.6f,%d,%d\n", r.index, r.name, r.status,
-                          r.solved, r.solved && r.check_ok,
+    absl::StrAppendFormat(&s, "%d,%s,%s,%d,%d,%s,%.6f,%d,%d,%s,%d,%.6f\n", r.index, r.name,
+                          r.status, r.solved, r.solved && r.check_ok,
                           r.solved ? absl::StrFormat("%.17g", r.cost) : std::string(""),
-                          r.time_s, r.tree_size, r.planner_seed);
+                          r.time_s, r.tree_size, r.planner_seed,
+                          r.solved ? absl::StrFormat("%.17g", r.raw_cost) : std::string(""),
+                          r.refined, r.refine_s);
   }
   return s;
 }
@@ -280,7 +292,13 @@ int Run(int argc, char** argv) {
     absl::StatusOr<std::unique_ptr<Planner>> planner = MakePlanner(req);
     if (!planner.ok()) return Bad(std::string(planner.status().message()));
 
-    const PlannerResult result = (*planner)->Solve((*setup)->problem(), req.MakeTermination());
+    absl::StatusOr<PlanOutcome> outcome =
+        PlanAndRefine(**setup, **planner, req.MakeTermination(), absl::GetFlag(FLAGS_refine));
+    if (!outcome.ok()) {
+      std::cerr << "BUG: environment " << i << ": " << outcome.status().message() << "\n";
+      return 1;
+    }
+    const PlannerResult& result = outcome->result;
     if (result.status == PlannerStatus::kInvalidInput) {
       return Bad(absl::StrCat(scenario->path, ": ", result.message));
     }
@@ -290,13 +308,16 @@ int Run(int argc, char** argv) {
     r.status = PlannerStatusName(result.status);
     r.solved = result.solved();
     r.planner_message = result.message;
-    r.time_s = result.stats.total_s;
+    r.time_s = outcome->total_s();
+    r.refine_s = outcome->refine_s;
+    r.refined = outcome->refinement && outcome->refinement->applied;
     r.tree_size = result.tree.size();
     r.planner_seed = req.config.seed;
     if (r.solved) {
-      r.cost = result.cost;
+      r.cost = outcome->cost();
+      r.raw_cost = result.cost;
       const absl::Status check = CheckSolution((*setup)->problem(), (*setup)->exact_checker(),
-                                               result.solution, result.cost);
+                                               outcome->solution(), outcome->cost());
       r.check_ok = check.ok();
       if (!check.ok()) {
         ++check_failures;
@@ -312,8 +333,11 @@ int Run(int argc, char** argv) {
                                      r.check_ok ? "" : " CHECK FAILED")
                    : absl::StrFormat("env %d: %s, %.2f s", i, r.status, r.time_s);
       const double spacing = 0.01 * (scenario->workspace_max - scenario->workspace_min).maxCoeff();
+      const Trajectory refined_picture =
+          r.refined ? Thin((*setup)->system(), outcome->solution(), spacing) : Trajectory();
       cells.push_back(PlanSvg(*scenario, (*setup)->system(),
-                              ForPicture((*setup)->system(), result, spacing), ""));
+                              ForPicture((*setup)->system(), result, spacing), "",
+                              r.refined ? &refined_picture : nullptr));
       captions.push_back(title);
     }
     if (!write("envs.csv", Csv(results))) return 2;
@@ -329,13 +353,14 @@ int Run(int argc, char** argv) {
                  successes, i + 1, elapsed, eta);
   }
 
-  std::vector<double> costs, times, trees;
+  std::vector<double> costs, raw_costs, times, trees;
   nlohmann::json failures = nlohmann::json::array();
   for (const EnvResult& r : results) {
     times.push_back(r.time_s);
     trees.push_back(r.tree_size);
     if (r.success()) {
       costs.push_back(r.cost);
+      raw_costs.push_back(r.raw_cost);
       continue;
     }
     failures.push_back(
@@ -346,9 +371,10 @@ int Run(int argc, char** argv) {
          {"rerun",
           absl::StrFormat("bazel run -c opt //tools:plan -- "
                           "--scenario=%s/scenarios/env_%03d.json "
-                          "--planner=%s --samples=%d --seed=%d "
-                          "--out=/tmp/env_%03d",
-                          out, r.index, req.planner, req.config.samples, r.planner_seed, r.index)},
+                          "--planner=%s --samples=%d --seed=%d --refine=%s "
+                          "--out=out/env_%03d",
+                          out, r.index, req.planner, req.config.samples, r.planner_seed,
+                          absl::GetFlag(FLAGS_refine) ? "true" : "false", r.index)},
          {"reason", r.solved ? "solution check: " + r.check_message : r.planner_message}});
   }
   const int successes = static_cast<int>(costs.size());
@@ -358,6 +384,8 @@ int Run(int argc, char** argv) {
   line["success_rate"] = static_cast<double>(successes) / count;
   line["check_failures"] = check_failures;
   line["median_cost"] = NumberOrNull(Quantile(costs, 0.5));
+  line["refine"] = absl::GetFlag(FLAGS_refine);
+  line["median_raw_cost"] = NumberOrNull(Quantile(raw_costs, 0.5));
   line["median_time_s"] = NumberOrNull(Quantile(times, 0.5));
   line["p90_time_s"] = NumberOrNull(Quantile(times, 0.9));
   line["median_tree_size"] = NumberOrNull(Quantile(trees, 0.5));
@@ -392,8 +420,8 @@ int Run(int argc, char** argv) {
   summary["failures"] = failures;
   summary["rerun"] = absl::StrFormat(
       "bazel run -c opt //tools:plan -- --scenario=%s/scenarios/env_NNN.json --planner=%s "
-      "--samples=%d --seed=<planner_seed of envs.csv> --out=/tmp/env_NNN",
-      out, req.planner, req.config.samples);
+      "--samples=%d --seed=<planner_seed of envs.csv> --refine=%s --out=out/env_NNN",
+      out, req.planner, req.config.samples, absl::GetFlag(FLAGS_refine) ? "true" : "false");
   if (!write("summary.json", summary.dump(2) + "\n")) return 2;
   const std::string title =
       absl::StrFormat("%s, %s n=%d: %d/%d random environments solved (seed %d)", env.system,

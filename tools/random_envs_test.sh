@@ -32,7 +32,7 @@ for f in envs.csv summary.json random_envs.svg scenarios/env_000.json scenarios/
 done
 [ ! -e "$TMP/a/scenarios/env_003.json" ] || fail "more scenarios than --count"
 [ "$(head -n 1 "$TMP/a/envs.csv")" = \
-  "index,name,status,solved,check_ok,cost,time_s,tree_size,planner_seed" ] ||
+  "index,name,status,solved,check_ok,cost,time_s,tree_size,planner_seed,raw_cost,refined,refine_s" ] ||
   fail "envs.csv header: $(head -n 1 "$TMP/a/envs.csv")"
 [ "$(wc -l <"$TMP/a/envs.csv")" -eq 4 ] || fail "envs.csv should have 3 rows"
 # success_rate = rows with solved and check_ok / 3.
@@ -60,7 +60,7 @@ cmp -s "$TMP/a.rows" "$TMP/b.rows" || fail "envs.csv rows differ: $(diff "$TMP/a
 
 # --- re-running environment 1 with //tools:plan and its seed gives the same cost
 row="$(awk -F, 'NR == 3' "$TMP/a/envs.csv")"
-"$PLAN" --scenario="$TMP/a/scenarios/env_001.json" --planner=fmt_pff --samples=200 \
+"$PLAN" --scenario="$TMP/a/scenarios/env_001.json" --planner=fmt_pff --samples=200 --refine=false \
   --seed="$(echo "$row" | cut -d, -f9)" --out="$TMP/plan1" >/dev/null 2>&1
 plan_code=$?
 if [ "$(echo "$row" | cut -d, -f4)" = "1" ]; then
@@ -72,6 +72,19 @@ if [ "$(echo "$row" | cut -d, -f4)" = "1" ]; then
 else
   [ "$plan_code" -eq 3 ] || fail "plan on unsolved env_001.json: exit $plan_code, want 3"
 fi
+
+# --- --refine: every solved environment refined, never costlier, still checked
+out="$("$RANDOM_ENVS" "${COMMON[@]}" --count=2 --refine --out="$TMP/r" 2>"$TMP/r.err")"
+code=$?
+[ "$code" -eq 0 ] || fail "--refine run: exit $code: $(cat "$TMP/r.err")"
+printf '%s' "$out" | tail -n 1 | grep -q '"check_failures":0[,}]' || fail "--refine check failures: $out"
+printf '%s' "$out" | tail -n 1 | grep -q '"refine":true' || fail "--refine not reported: $out"
+awk -F, 'NR > 1 && $4 == 1 { if (!($11 == 1 && $6 <= $10 && $6 < $10 * 0.999)) bad = 1 }
+         END { exit bad }' "$TMP/r/envs.csv" ||
+  fail "refined costs not below the raw ones: $(cat "$TMP/r/envs.csv")"
+cut -d, -f10 "$TMP/r/envs.csv" | tail -n +2 >"$TMP/r.raw"
+cut -d, -f6 "$TMP/a/envs.csv" | head -n 3 | tail -n +2 >"$TMP/a.first2"
+cmp -s "$TMP/r.raw" "$TMP/a.first2" || fail "raw_cost with --refine != cost without"
 
 # --- bad input: exit 2, a message, nothing on stdout
 expect_bad() {  # DESCRIPTION ARGS...

@@ -54,7 +54,7 @@ std::string Escape(const std::string& in) {
 }  // namespace
 
 std::string PlanSvg(const Scenario& scenario, const System& system, const PlannerResult& result,
-                    const std::string& title) {
+                    const std::string& title, const Trajectory* refined) {
   View v;
   v.min = scenario.workspace_min;
   v.max = scenario.workspace_max;
@@ -93,7 +93,12 @@ std::string PlanSvg(const Scenario& scenario, const System& system, const Planne
                   "stroke:#6a8fbf;stroke-width:0.7;stroke-opacity:0.75", /*stride=*/2);
   }
   if (result.solved()) {
-    s += Polyline(v, Positions(system, result.solution), "stroke:#e0201b;stroke-width:3");
+    s += Polyline(v, Positions(system, result.solution),
+                  refined != nullptr ? "stroke:#e0201b;stroke-width:2;stroke-dasharray:6,4"
+                                     : "stroke:#e0201b;stroke-width:3");
+  }
+  if (refined != nullptr) {
+    s += Polyline(v, Positions(system, *refined), "stroke:#1f3fbf;stroke-width:3");
   }
   const Eigen::Vector2d start = system.Position(scenario.start);
   absl::StrAppendFormat(&s,

@@ -6,7 +6,8 @@
 // PlanSvg draws like the paper's figures: the workspace, the obstacles as
 // given (un-inflated), the samples, every tree edge as the polyline of its
 // trajectory samples (the curves they are, not straight lines), the start,
-// the goal disc (goal tolerance), and the solution in a strong colour.
+// the goal disc (goal tolerance), and the solution in a strong colour (red;
+// a refined solution in blue over the planner's dashed red one).
 // CompareSvg: median cost against planning time per planner on a log time
 // axis, with the inter-quartile band, legend and axis labels.
 #ifndef KINOPLAN_TOOLS_SVG_H_
@@ -21,8 +22,10 @@
 
 namespace kinoplan {
 
+// `refined` (optional): the refined solution (planning/refine.h), drawn in
+// blue over the planner's (then thinner, dashed).
 std::string PlanSvg(const Scenario& scenario, const System& system, const PlannerResult& result,
-                    const std::string& title);
+                    const std::string& title, const Trajectory* refined = nullptr);
 
 // One planner's curve: points in increasing time.
 struct CompareCurve {
