@@ -124,3 +124,42 @@ cc_test(
         "//third_party:gtest_main",
     ],
 )
+
+# --- Fuzzing (issue 10; fuzz/harness.h): the scenario loader.
+# `tools/dev.sh fuzz` runs the libFuzzer binary (clang, --config=fuzz); the
+# replay test runs every corpus file with gcc in `bazel test //...`.
+cc_library(
+    name = "scenario_fuzz_target",
+    testonly = True,
+    srcs = ["fuzz/scenario_fuzzer.cc"],
+    deps = [
+        ":scenario",
+        "//fuzz:harness",
+        "//third_party:absl_status",
+        "//third_party:absl_strings",
+        "//third_party:eigen",
+    ],
+    alwayslink = True,
+)
+
+# libFuzzer binary: needs --config=fuzz (no main() otherwise), hence manual.
+cc_binary(
+    name = "scenario_fuzzer",
+    testonly = True,
+    tags = ["manual"],
+    deps = [":scenario_fuzz_target"],
+)
+
+cc_test(
+    name = "scenario_fuzz_replay_test",
+    size = "small",
+    args = [
+        "collision/fuzz/corpus/scenario",
+        "data/scenarios",
+    ],
+    data = glob(["fuzz/corpus/scenario/*"]) + ["//data:scenarios"],
+    deps = [
+        ":scenario_fuzz_target",
+        "//fuzz:replay_test_main",
+    ],
+)
