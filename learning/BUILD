@@ -136,3 +136,86 @@ cc_test(
         "//third_party:gtest_main",
     ],
 )
+
+# --- Fuzzing (issue 10; fuzz/harness.h): the model-file and data-set readers.
+# `tools/dev.sh fuzz` runs the libFuzzer binaries (clang, --config=fuzz); the
+# replay tests run every corpus file with gcc in `bazel test //...`. The
+# binaries need --config=fuzz (no main() otherwise), hence manual.
+cc_library(
+    name = "mlp_fuzz_target",
+    testonly = True,
+    srcs = ["fuzz/mlp_fuzzer.cc"],
+    deps = [
+        ":car_model",
+        ":dataset",
+        ":mlp",
+        ":mlp_io",
+        "//fuzz:harness",
+        "//third_party:absl_strings",
+        "//third_party:eigen",
+    ],
+    alwayslink = True,
+)
+
+cc_binary(
+    name = "mlp_fuzzer",
+    testonly = True,
+    tags = ["manual"],
+    deps = [":mlp_fuzz_target"],
+)
+
+cc_test(
+    name = "mlp_fuzz_replay_test",
+    size = "small",
+    args = ["learning/fuzz/corpus/mlp"],
+    data = glob(["fuzz/corpus/mlp/*"]),
+    deps = [
+        ":mlp_fuzz_target",
+        "//fuzz:replay_test_main",
+    ],
+)
+
+cc_library(
+    name = "dataset_fuzz_target",
+    testonly = True,
+    srcs = ["fuzz/dataset_fuzzer.cc"],
+    deps = [
+        ":dataset",
+        "//fuzz:harness",
+        "//third_party:absl_strings",
+    ],
+    alwayslink = True,
+)
+
+cc_binary(
+    name = "dataset_fuzzer",
+    testonly = True,
+    tags = ["manual"],
+    deps = [":dataset_fuzz_target"],
+)
+
+cc_test(
+    name = "dataset_fuzz_replay_test",
+    size = "small",
+    args = ["learning/fuzz/corpus/dataset"],
+    data = glob(["fuzz/corpus/dataset/*"]),
+    deps = [
+        ":dataset_fuzz_target",
+        "//fuzz:replay_test_main",
+    ],
+)
+
+# Writes the seed corpora above with the real writers (valid files and
+# near-misses): bazel run //learning:make_fuzz_seeds -- $PWD/learning/fuzz/corpus
+cc_binary(
+    name = "make_fuzz_seeds",
+    srcs = ["fuzz/make_seeds.cc"],
+    deps = [
+        ":car_model",
+        ":dataset",
+        ":mlp",
+        ":mlp_io",
+        "//base:atomic_file",
+        "//third_party:eigen",
+    ],
+)
