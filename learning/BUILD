@@ -75,6 +75,7 @@ cc_test(
     name = "mlp_io_test",
     srcs = ["mlp_io_test.cc"],
     deps = [
+        ":dataset",
         ":mlp_io",
         "//base:atomic_file",
         "//third_party:gtest_main",

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "absl/strings/str_cat.h"
+#include "absl/strings/str_join.h"
 #include "base/atomic_file.h"
 
 namespace kinoplan {
@@ -69,10 +70,17 @@ class Reader {
     pos_ += n;
     return absl::OkStatus();
   }
+  // Resizes `m` to rows x cols and reads it, after checking that the
+  // payload holds it (a corrupt shape must not allocate).
   template <class M>
-  absl::Status Matrix(const char* field, M* m) {
-    const size_t n = static_cast<size_t>(m->size());
+  absl::Status Matrix(const char* field, Eigen::Index rows, Eigen::Index cols, M* m) {
+    const size_t n = static_cast<size_t>(rows) * static_cast<size_t>(cols);
     if (absl::Status s = Need(8 * n, field); !s.ok()) return s;
+    if constexpr (M::ColsAtCompileTime == 1) {
+      m->resize(rows);
+    } else {
+      m->resize(rows, cols);
+    }
     for (Eigen::Index j = 0; j < m->cols(); ++j) {
       for (Eigen::Index i = 0; i < m->rows(); ++i) {
         const uint64_t bits = GetU64(Data());
@@ -85,6 +93,7 @@ class Reader {
     return absl::OkStatus();
   }
   bool AtEnd() const { return pos_ == end_; }
+  size_t Remaining() const { return end_ - pos_; }
   absl::Status Error(const std::string& why) const {
     return absl::InvalidArgumentError(absl::StrCat(name_, ": ", why));
   }
@@ -204,17 +213,29 @@ absl::StatusOr<MlpFile> ParseMlp(const std::string& bytes, const std::string& na
     if (a > 2) return error(absl::StrCat("layer ", l, " has unknown activation ", a));
     net_layers[l].activation = static_cast<Activation>(a);
   }
-  Eigen::VectorXd in_mean(sizes.front()), in_std(sizes.front()), out_mean(sizes.back()),
-      out_std(sizes.back());
-  if (absl::Status s = r.Matrix("input mean", &in_mean); !s.ok()) return s;
-  if (absl::Status s = r.Matrix("input std", &in_std); !s.ok()) return s;
-  if (absl::Status s = r.Matrix("output mean", &out_mean); !s.ok()) return s;
-  if (absl::Status s = r.Matrix("output std", &out_std); !s.ok()) return s;
+  // The numbers the shape needs, checked against the payload before
+  // anything is allocated (at most 64 x 65536^2 weights: no overflow).
+  uint64_t numbers = 2 * uint64_t{sizes.front()} + 2 * uint64_t{sizes.back()};
   for (uint32_t l = 0; l < layers; ++l) {
-    net_layers[l].weight.resize(sizes[l + 1], sizes[l]);
-    net_layers[l].bias.resize(sizes[l + 1]);
-    if (absl::Status s = r.Matrix("weights", &net_layers[l].weight); !s.ok()) return s;
-    if (absl::Status s = r.Matrix("biases", &net_layers[l].bias); !s.ok()) return s;
+    numbers += uint64_t{static_cast<uint32_t>(sizes[l + 1])} * (uint64_t{sizes[l]} + 1);
+  }
+  if (numbers * 8 != r.Remaining()) {
+    return error(absl::StrCat("layer sizes ", absl::StrJoin(sizes, "-"), " need ", numbers * 8,
+                              " bytes of normalisation, weights and biases, the payload has ",
+                              r.Remaining(), " (corrupt file)"));
+  }
+  const int n_in = sizes.front(), n_out = sizes.back();
+  Eigen::VectorXd in_mean, in_std, out_mean, out_std;
+  if (absl::Status s = r.Matrix("input mean", n_in, 1, &in_mean); !s.ok()) return s;
+  if (absl::Status s = r.Matrix("input std", n_in, 1, &in_std); !s.ok()) return s;
+  if (absl::Status s = r.Matrix("output mean", n_out, 1, &out_mean); !s.ok()) return s;
+  if (absl::Status s = r.Matrix("output std", n_out, 1, &out_std); !s.ok()) return s;
+  for (uint32_t l = 0; l < layers; ++l) {
+    MlpLayer& layer = net_layers[l];
+    if (absl::Status s = r.Matrix("weights", sizes[l + 1], sizes[l], &layer.weight); !s.ok()) {
+      return s;
+    }
+    if (absl::Status s = r.Matrix("biases", sizes[l + 1], 1, &layer.bias); !s.ok()) return s;
   }
   if (!r.AtEnd()) return error("payload has unread bytes (corrupt file)");
 

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "base/atomic_file.h"
+#include "learning/dataset.h"  // Fnv1a64, the checksum of both formats
 #include "gtest/gtest.h"
 
 namespace kinoplan {
@@ -128,6 +129,38 @@ TEST(MlpIoTest, InvalidModelsAreNotWritten) {
   file = ControllerFile();
   file.net.mutable_layers()[0].weight(0, 0) = std::nan("");
   EXPECT_FALSE(SaveMlp(TmpPath("nan.kpnn"), file).ok());
+}
+
+// Found by the fuzz harness (learning/fuzz/): the reader allocated each
+// layer's weights before checking that the payload holds them, so a corrupt
+// size field made it allocate up to 32 GiB (std::bad_alloc, or an OOM kill).
+// Here sizes 1-65536-65536-1 with the first layer's numbers present (1 MiB)
+// would allocate 32 GiB for the second layer: refused up front instead.
+TEST(MlpIoTest, AShapeThePayloadDoesNotHoldIsRefusedBeforeAllocating) {
+  std::string payload;
+  const auto u32 = [&payload](uint32_t v) {
+    for (int i = 0; i < 4; ++i) payload.push_back(static_cast<char>(v >> (8 * i)));
+  };
+  u32(4);
+  payload += "kind";
+  u32(0);                                     // no metadata
+  u32(3);                                     // layers
+  for (uint32_t n : {1u, 65536u, 65536u, 1u}) u32(n);
+  for (int l = 0; l < 3; ++l) u32(0);         // identity
+  payload.append(8 * (4 + 2 * 65536), '\0');  // normalisation and the first layer
+  std::string bytes("KPMLP\0\r\n", 8);
+  const auto u64 = [&bytes](uint64_t v) {
+    for (int i = 0; i < 8; ++i) bytes.push_back(static_cast<char>(v >> (8 * i)));
+  };
+  bytes.append(std::string("\1\0\0\0\0\0\0\0", 8));  // version 1, reserved 0
+  u64(payload.size());
+  bytes += payload;
+  u64(Fnv1a64(payload));
+  absl::StatusOr<MlpFile> r = ParseMlp(bytes, "huge.kpnn");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.status().message().find("huge.kpnn: layer sizes 1-65536-65536-1 need"),
+            std::string::npos)
+      << r.status();
 }
 
 }  // namespace
