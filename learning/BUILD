@@ -20,6 +20,7 @@ cc_test(
     deps = [
         ":dataset",
         "//base:atomic_file",
+        "//third_party:absl_strings",
         "//third_party:gtest_main",
     ],
 )

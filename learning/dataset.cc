@@ -395,8 +395,14 @@ absl::Status CheckVec(const Eigen::VectorXd& v, int size, const char* field, boo
   return absl::OkStatus();
 }
 
+// Safe on vectors of different sizes (ValidateDatasetHeader evaluates every
+// check before it reports the first failure, CheckVec's size check included).
 absl::Status CheckOrdered(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
                           const char* field) {
+  if (lo.size() != hi.size()) {
+    return absl::InvalidArgumentError(absl::StrCat("dataset header: ", field, ": lower has ",
+                                                   lo.size(), " entries, upper ", hi.size()));
+  }
   for (Eigen::Index i = 0; i < lo.size(); ++i) {
     if (lo[i] > hi[i]) {
       return absl::InvalidArgumentError(absl::StrCat("dataset header: ", field, "[", i,

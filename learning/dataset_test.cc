@@ -6,6 +6,7 @@
 #include <random>
 #include <string>
 
+#include "absl/strings/str_cat.h"
 #include "base/atomic_file.h"
 #include "gtest/gtest.h"
 
@@ -256,6 +257,25 @@ TEST(DatasetTest, HeaderValidationNamesTheField) {
   h = CarHeader();
   h.end_index = 11;
   EXPECT_FALSE(ValidateDatasetHeader(h).ok());
+}
+
+// Found by the fuzz harness (learning/fuzz/): bounds of different lengths
+// made the order check read past the shorter vector (ASan: heap overflow;
+// run this under --config=asan to see it). Now each length is checked and
+// reported in field order.
+TEST(DatasetTest, BoundsOfDifferentLengthsAreRefusedNamingTheField) {
+  for (const char* field : {"sample_upper", "state_lower", "control_upper"}) {
+    DatasetHeader h = CarHeader();
+    Eigen::VectorXd* v = std::string(field) == "sample_upper" ? &h.sample_upper
+                         : std::string(field) == "state_lower" ? &h.state_lower
+                                                                : &h.control_upper;
+    v->conservativeResize(v->size() - 1);
+    const absl::Status s = ValidateDatasetHeader(h);
+    ASSERT_FALSE(s.ok()) << field;
+    EXPECT_NE(s.message().find(absl::StrCat(field, " has ", v->size(), " entries")),
+              std::string::npos)
+        << s;
+  }
 }
 
 TEST(DatasetTest, ShardsTileAndMergeEqualsWhole) {
