@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstddef>
 #include <string>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -52,13 +53,12 @@ class CheckingSax : public nlohmann::json_sax<Json> {
   }
   bool key(string_t& k) override {
     Frame& f = frames_.back();
-    if (std::find(f.seen.begin(), f.seen.end(), k) != f.seen.end()) {
+    if (!f.seen.insert(k).second) {
       f.key = k;
       failed = duplicate = true;
       error_path = Path();
       return false;
     }
-    f.seen.push_back(k);
     f.key = k;
     return true;
   }
@@ -88,7 +88,9 @@ class CheckingSax : public nlohmann::json_sax<Json> {
     bool object;
     std::size_t index;              // arrays: index of the value being read
     std::string key;                // objects: key of the value being read
-    std::vector<std::string> seen;  // objects: keys so far
+    // objects: keys so far (hashed: an object with n keys is checked in
+    // O(n); a list made a 600 KB file of 50,000 keys take 31 s)
+    std::unordered_set<std::string> seen;
   };
 
   bool ValueDone() {
@@ -217,12 +219,20 @@ class Reader {
     if (!j.is_object()) {
       return Error(path, absl::StrCat("expected an object, got ", TypeName(j)));
     }
+    // At most kMaxListed names in the message, then how many more.
+    constexpr std::size_t kMaxListed = 8;
     std::vector<std::string> unknown;
+    std::size_t more = 0;
     for (auto it = j.begin(); it != j.end(); ++it) {
       if (std::find(allowed.begin(), allowed.end(), it.key()) == allowed.end()) {
-        unknown.push_back(Join(path, it.key()));
+        if (unknown.size() < kMaxListed) {
+          unknown.push_back(Join(path, it.key()));
+        } else {
+          ++more;
+        }
       }
     }
+    if (more > 0) unknown.push_back(absl::StrCat("and ", more, " more"));
     if (!unknown.empty()) {
       return Error(absl::StrJoin(unknown, ", "),
                    absl::StrCat(unknown.size() == 1 ? "unknown field" : "unknown fields",

@@ -381,6 +381,25 @@ TEST(ScenarioTest, RejectsDuplicateKeys) {
   ExpectRejected(text, {"bad.json: obstacles[0].circle.radius: duplicate key"});
 }
 
+// Found while fuzzing the loader (collision/fuzz/): the duplicate-key check
+// compared each key with every earlier key of its object, so a 2.6 MB file
+// with 200,000 keys took 230 s to refuse (50,000 keys: 31 s). Keys are now
+// hashed; the message lists the first unknown fields and counts the rest.
+TEST(ScenarioTest, ManyUnknownFieldsAreRefusedQuicklyWithABoundedMessage) {
+  Json j = Base();
+  for (int i = 0; i < 200000; ++i) j["k" + std::to_string(i)] = 0;
+  std::string text = j.dump();
+  absl::StatusOr<Scenario> s = ParseScenario(text, "bad.json");
+  ASSERT_FALSE(s.ok());
+  EXPECT_THAT(std::string(s.status().message()),
+              HasSubstr("bad.json: k0, k1, k10, k100, k1000, k10000, k100000, k100001, and "
+                        "199992 more: unknown fields (allowed at the top level: format,"));
+  EXPECT_LT(s.status().message().size(), 400u);
+  text.back() = ',';
+  text += "\"k7\": 1}";
+  ExpectRejected(text, {"bad.json: k7: duplicate key"});
+}
+
 TEST(ScenarioTest, RejectsNegativeRadii) {
   Json j = Base();
   j["obstacles"][3]["circle"]["radius"] = -1;
