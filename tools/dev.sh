@@ -5,9 +5,11 @@
 #   tools/dev.sh demo    setup, then plan the car through a shipped scenario
 #   tools/dev.sh test    setup, then bazel test //... and build examples/consumer
 #   tools/dev.sh bench   setup, then run every benchmark binary (-c opt, -march=native)
+#   tools/dev.sh fuzz [SECONDS]  setup + clang-14 and libFuzzer, then run each fuzz
+#                        harness SECONDS (default 60) on a copy of its corpus
 #
-# Extra arguments after the command are passed to bazel (test, bench) or to
-# the planner (demo).
+# Extra arguments after the command are passed to bazel (test, bench), to
+# the planner (demo) or to every fuzz harness (fuzz, after SECONDS).
 set -euo pipefail
 
 cd "$(dirname "$0")/.."
@@ -25,9 +27,10 @@ PACKAGES=(
   nlohmann-json3-dev
 )
 
-setup() {
+# Installs the Debian packages given that are missing.
+install_missing() {
   local missing=()
-  for p in "${PACKAGES[@]}"; do
+  for p in "$@"; do
     if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
       missing+=("$p")
     fi
@@ -38,6 +41,73 @@ setup() {
     [[ $(id -u) == 0 ]] || sudo="sudo"
     $sudo apt-get update -q
     DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
+  fi
+}
+
+setup() { install_missing "${PACKAGES[@]}"; }
+
+# Only for `fuzz`: the harnesses build with clang and libFuzzer.
+FUZZ_PACKAGES=(
+  clang-14
+  libfuzzer-14-dev
+)
+
+# The fuzz harnesses (fuzz/harness.h): label, then its corpus directory (a
+# copy is fuzzed; new inputs go there), then read-only seed directories.
+# A dictionary <package>/fuzz/<name>.dict is used when it exists.
+FUZZERS=(
+  "//collision:scenario_fuzzer collision/fuzz/corpus/scenario data/scenarios"
+  "//learning:mlp_fuzzer learning/fuzz/corpus/mlp"
+  "//learning:dataset_fuzzer learning/fuzz/corpus/dataset"
+)
+
+# Builds every harness with --config=fuzz in its own output base (the clang
+# toolchain must not replace the gcc one of the everyday build), runs each
+# for SECONDS, one at a time, and prints executions and findings. Inputs
+# that crash, leak, trip a sanitizer, time out (> 1 s) or exceed 2 GB are
+# saved under out/fuzz/<name>/findings/; exit 1 if there is any.
+fuzz() {
+  local seconds="${1:-60}"
+  shift || true
+  [[ "$seconds" =~ ^[0-9]+$ ]] || { echo "dev.sh: fuzz SECONDS must be a number" >&2; exit 2; }
+  install_missing "${FUZZ_PACKAGES[@]}"
+  local base="${XDG_CACHE_HOME:-$HOME/.cache}/bazel-fuzz/$(pwd | md5sum | cut -c1-8)"
+  local fbazel=(bazel "--output_base=$base")
+  local labels=()
+  for f in "${FUZZERS[@]}"; do labels+=("${f%% *}"); done
+  "${fbazel[@]}" build --config=fuzz --symlink_prefix=/ "${labels[@]}"
+  local bin
+  bin="$("${fbazel[@]}" info --config=fuzz bazel-bin 2>/dev/null)"
+  local total_findings=0
+  for f in "${FUZZERS[@]}"; do
+    read -r label corpus seeds <<<"$f"
+    local pkg="${label#//}"; pkg="${pkg%%:*}"
+    local name="${label##*:}"
+    local work="out/fuzz/$name"
+    rm -rf "$work"
+    mkdir -p "$work/corpus" "$work/findings"
+    cp "$corpus"/* "$work/corpus/"
+    local args=(-max_total_time="$seconds" -rss_limit_mb=2048 -timeout=1 -print_final_stats=1
+                "-artifact_prefix=$work/findings/")
+    local dict="$pkg/fuzz/${name%_fuzzer}.dict"
+    [[ -f "$dict" ]] && args+=("-dict=$dict")
+    echo "dev.sh: fuzzing $label for ${seconds}s (log: $work/log.txt)" >&2
+    # libFuzzer exits non-zero on a finding; the count below is what matters.
+    "$bin/$pkg/$name" "${args[@]}" "$@" "$work/corpus" $seeds >"$work/log.txt" 2>&1 || true
+    local runs findings
+    runs="$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/log.txt" | tail -1)"
+    findings="$(find "$work/findings" -type f | wc -l)"
+    total_findings=$((total_findings + findings))
+    printf '%-16s %12s executions  %d findings\n' "$name" "${runs:-?}" "$findings"
+    for x in "$work/findings"/*; do
+      [[ -e "$x" ]] || continue
+      echo "    $x: $(grep -m1 -E 'ERROR: (libFuzzer|AddressSanitizer|LeakSanitizer)|runtime error|contract broken' "$work/log.txt")"
+    done
+    [[ -n "$runs" ]] || { echo "dev.sh: $name did not run; see $work/log.txt" >&2; total_findings=$((total_findings + 1)); }
+  done
+  if ((total_findings)); then
+    echo "dev.sh: fuzz: $total_findings finding(s); add each (renamed finding-<what>) to its corpus after the fix" >&2
+    exit 1
   fi
 }
 
@@ -71,6 +141,10 @@ case "$cmd" in
     echo "dev.sh: building examples/consumer against @kinoplan" >&2
     (cd examples/consumer && bazel run //:drive 2>/dev/null) | grep -q "after one circle"
     echo "dev.sh: examples/consumer OK" >&2
+    ;;
+  fuzz)
+    setup
+    fuzz "$@"
     ;;
   bench)
     setup
