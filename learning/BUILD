@@ -221,3 +221,33 @@ cc_binary(
         "//third_party:eigen",
     ],
 )
+
+cc_library(
+    name = "car_feature_set_fuzz_target",
+    testonly = True,
+    srcs = ["fuzz/car_feature_set_fuzzer.cc"],
+    deps = [
+        ":car_model",
+        "//fuzz:harness",
+        "//third_party:absl_strings",
+    ],
+    alwayslink = True,
+)
+
+cc_binary(
+    name = "car_feature_set_fuzzer",
+    testonly = True,
+    tags = ["manual"],
+    deps = [":car_feature_set_fuzz_target"],
+)
+
+cc_test(
+    name = "car_feature_set_fuzz_replay_test",
+    size = "small",
+    args = ["learning/fuzz/corpus/car_feature_set"],
+    data = glob(["fuzz/corpus/car_feature_set/*"]),
+    deps = [
+        ":car_feature_set_fuzz_target",
+        "//fuzz:replay_test_main",
+    ],
+)

@@ -59,6 +59,7 @@ FUZZERS=(
   "//collision:scenario_fuzzer collision/fuzz/corpus/scenario data/scenarios"
   "//learning:mlp_fuzzer learning/fuzz/corpus/mlp"
   "//learning:dataset_fuzzer learning/fuzz/corpus/dataset"
+  "//learning:car_feature_set_fuzzer learning/fuzz/corpus/car_feature_set"
 )
 
 # Builds every harness with --config=fuzz in its own output base (the clang
@@ -98,7 +99,7 @@ fuzz() {
     runs="$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/log.txt" | tail -1)"
     findings="$(find "$work/findings" -type f | wc -l)"
     total_findings=$((total_findings + findings))
-    printf '%-16s %12s executions  %d findings\n' "$name" "${runs:-?}" "$findings"
+    printf '%-24s %12s executions  %d findings\n' "$name" "${runs:-?}" "$findings"
     for x in "$work/findings"/*; do
       [[ -e "$x" ]] || continue
       echo "    $x: $(grep -m1 -E 'ERROR: (libFuzzer|AddressSanitizer|LeakSanitizer)|runtime error|contract broken' "$work/log.txt")"
