@@ -215,10 +215,9 @@ absl::StatusOr<MlpFile> ParseMlp(const std::string& bytes, const std::string& na
   }
   // The numbers the shape needs, checked against the payload before
   // anything is allocated (at most 64 x 65536^2 weights: no overflow).
-  uint64_t numbers = 2 * uint64_t{sizes.front()} + 2 * uint64_t{sizes.back()};
-  for (uint32_t l = 0; l < layers; ++l) {
-    numbers += uint64_t{static_cast<uint32_t>(sizes[l + 1])} * (uint64_t{sizes[l]} + 1);
-  }
+  const auto u64 = [](int n) { return static_cast<uint64_t>(n); };
+  uint64_t numbers = 2 * u64(sizes.front()) + 2 * u64(sizes.back());
+  for (uint32_t l = 0; l < layers; ++l) numbers += u64(sizes[l + 1]) * (u64(sizes[l]) + 1);
   if (numbers * 8 != r.Remaining()) {
     return error(absl::StrCat("layer sizes ", absl::StrJoin(sizes, "-"), " need ", numbers * 8,
                               " bytes of normalisation, weights and biases, the payload has ",
