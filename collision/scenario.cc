@@ -25,6 +25,10 @@ using Json = nlohmann::json;
 constexpr char kFormat[] = "kinoplan.scenario/1";
 constexpr char kDoubleIntegrator[] = "double_integrator_2d";
 constexpr char kCar[] = "kinematic_car";
+// Deepest nesting of objects and arrays accepted: a scenario needs 5
+// (obstacles[i].circle.center[j]). Without a cap, a 10 MB file of nested
+// arrays took 43 s and 900 MB to refuse.
+constexpr std::size_t kMaxScenarioDepth = 32;
 
 // ---------------------------------------------------------------------------
 // Pass 1: a SAX pass over the text that finds the first syntax error (with
@@ -36,6 +40,7 @@ class CheckingSax : public nlohmann::json_sax<Json> {
   // Set when the pass stops; `error_path` is the field being read.
   bool failed = false;
   bool duplicate = false;
+  bool too_deep = false;
   std::size_t error_offset = 0;  // bytes read when the error was seen
   std::string error_path;
   std::string error_what;
@@ -48,6 +53,7 @@ class CheckingSax : public nlohmann::json_sax<Json> {
   bool string(string_t&) override { return ValueDone(); }
   bool binary(binary_t&) override { return ValueDone(); }
   bool start_object(std::size_t) override {
+    if (!Enter()) return false;
     frames_.push_back(Frame{true, 0, {}, {}});
     return true;
   }
@@ -67,6 +73,7 @@ class CheckingSax : public nlohmann::json_sax<Json> {
     return ValueDone();
   }
   bool start_array(std::size_t) override {
+    if (!Enter()) return false;
     frames_.push_back(Frame{false, 0, {}, {}});
     return true;
   }
@@ -92,6 +99,14 @@ class CheckingSax : public nlohmann::json_sax<Json> {
     // O(n); a list made a 600 KB file of 50,000 keys take 31 s)
     std::unordered_set<std::string> seen;
   };
+
+  // Refuses to nest deeper than kMaxScenarioDepth.
+  bool Enter() {
+    if (frames_.size() < kMaxScenarioDepth) return true;
+    failed = too_deep = true;
+    error_path = Path();
+    return false;
+  }
 
   bool ValueDone() {
     if (!frames_.empty()) {
@@ -659,6 +674,12 @@ absl::StatusOr<Scenario> ParseScenario(absl::string_view json_text,
       return absl::InvalidArgumentError(
           absl::StrCat(source_name, ": ", sax.error_path,
                        ": duplicate key (each field may appear once)"));
+    }
+    if (sax.too_deep) {
+      return absl::InvalidArgumentError(
+          absl::StrCat(source_name, ": ", sax.error_path.empty() ? "(top level)" : sax.error_path,
+                       ": objects and arrays nested deeper than ", kMaxScenarioDepth,
+                       " levels (a scenario needs 5)"));
     }
     return SyntaxError(json_text, source_name, sax);
   }

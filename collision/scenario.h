@@ -14,6 +14,7 @@
 //   "car.json: obstacles[3].circle.radius: must be >= 0, got -1"
 // for: malformed JSON (with line and column; this includes the non-JSON
 // tokens NaN / Infinity and numbers that overflow a double, such as 1e400),
+// a duplicate key, objects and arrays nested deeper than 32 levels,
 // a `format` other than "kinoplan.scenario/1", a missing or unknown field (at
 // every level), a wrong JSON type, a vector of the wrong length, an unknown
 // system, a negative robot radius or circle radius, a box with min > max, a

@@ -400,6 +400,21 @@ TEST(ScenarioTest, ManyUnknownFieldsAreRefusedQuicklyWithABoundedMessage) {
   ExpectRejected(text, {"bad.json: k7: duplicate key"});
 }
 
+// Found while fuzzing the loader: nesting had no cap, so a 10 MB file of
+// nested arrays took 43 s and 900 MB to refuse. Now 32 levels at most.
+TEST(ScenarioTest, DeepNestingIsRefusedNamingTheField) {
+  const int n = 1000000;
+  std::string text = "{\"format\": \"kinoplan.scenario/1\", \"name\": ";
+  text += std::string(n, '[') + std::string(n, ']') + "}";
+  ExpectRejected(text, {"bad.json: name[0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0]"
+                        "[0][0][0][0][0][0][0][0][0][0][0][0]: objects and arrays nested deeper "
+                        "than 32 levels (a scenario needs 5)"});
+  // 32 levels are read (and refused for what they hold, not for the depth).
+  text = "{\"format\": \"kinoplan.scenario/1\", \"name\": ";
+  text += std::string(31, '[') + std::string(31, ']') + "}";
+  ExpectRejected(text, {"bad.json: name: expected a string, got an array"});
+}
+
 TEST(ScenarioTest, RejectsNegativeRadii) {
   Json j = Base();
   j["obstacles"][3]["circle"]["radius"] = -1;
