@@ -1,5 +1,7 @@
 # collision/: scenario files, obstacles and collision queries.
 # Depends on nothing of ours except //base.
+load("//fuzz:fuzz.bzl", "kinoplan_fuzz_harness")
+
 package(default_visibility = ["//visibility:public"])
 
 # Exact 2-D primitives (segment vs disc / box / rounded box, signed distances).
@@ -125,41 +127,19 @@ cc_test(
     ],
 )
 
-# --- Fuzzing (issue 10; fuzz/harness.h): the scenario loader.
-# `tools/dev.sh fuzz` runs the libFuzzer binary (clang, --config=fuzz); the
-# replay test runs every corpus file with gcc in `bazel test //...`.
-cc_library(
-    name = "scenario_fuzz_target",
-    testonly = True,
-    srcs = ["fuzz/scenario_fuzzer.cc"],
+# --- Fuzzing (issue 10; fuzz/harness.h, fuzz/fuzz.bzl): the scenario loader.
+# `tools/dev.sh fuzz` runs :scenario_fuzzer (clang, --config=fuzz);
+# :scenario_fuzz_replay_test runs every corpus file with gcc.
+kinoplan_fuzz_harness(
+    name = "scenario",
+    src = "fuzz/scenario_fuzzer.cc",
+    corpus = "fuzz/corpus/scenario",
+    seed_data = ["//data:scenarios"],
+    seed_dirs = ["data/scenarios"],
     deps = [
         ":scenario",
-        "//fuzz:harness",
         "//third_party:absl_status",
         "//third_party:absl_strings",
         "//third_party:eigen",
-    ],
-    alwayslink = True,
-)
-
-# libFuzzer binary: needs --config=fuzz (no main() otherwise), hence manual.
-cc_binary(
-    name = "scenario_fuzzer",
-    testonly = True,
-    tags = ["manual"],
-    deps = [":scenario_fuzz_target"],
-)
-
-cc_test(
-    name = "scenario_fuzz_replay_test",
-    size = "small",
-    args = [
-        "collision/fuzz/corpus/scenario",
-        "data/scenarios",
-    ],
-    data = glob(["fuzz/corpus/scenario/*"]) + ["//data:scenarios"],
-    deps = [
-        ":scenario_fuzz_target",
-        "//fuzz:replay_test_main",
     ],
 )

@@ -1,7 +1,8 @@
-# fuzz/: what the fuzz harnesses share (the harnesses themselves live beside
-# their parsers, in <package>/fuzz/, with their seed corpora; their targets
-# are at the end of that package's BUILD). `tools/dev.sh fuzz [SECONDS]`
-# builds each harness with clang and libFuzzer (--config=fuzz) and runs it;
+# fuzz/: what the fuzz harnesses share: the contract (harness.h), the corpus
+# replay test's main (replay.h) and kinoplan_fuzz_harness (fuzz.bzl). The
+# harnesses live beside their parsers, in <package>/fuzz/ with their seed
+# corpora, declared at the end of that package's BUILD. `tools/dev.sh fuzz
+# [SECONDS]` builds each with clang and libFuzzer (--config=fuzz) and runs it;
 # `bazel test //...` replays every corpus file with gcc.
 package(default_visibility = ["//visibility:public"])
 

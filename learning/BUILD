@@ -1,3 +1,5 @@
+load("//fuzz:fuzz.bzl", "kinoplan_fuzz_harness")
+
 package(default_visibility = ["//visibility:public"])
 
 # --- dataset (owner: ipopt): optimal-trajectory data sets, file format and reader.
@@ -139,71 +141,41 @@ cc_test(
     ],
 )
 
-# --- Fuzzing (issue 10; fuzz/harness.h): the model-file and data-set readers.
-# `tools/dev.sh fuzz` runs the libFuzzer binaries (clang, --config=fuzz); the
-# replay tests run every corpus file with gcc in `bazel test //...`. The
-# binaries need --config=fuzz (no main() otherwise), hence manual.
-cc_library(
-    name = "mlp_fuzz_target",
-    testonly = True,
-    srcs = ["fuzz/mlp_fuzzer.cc"],
+# --- Fuzzing (issue 10; fuzz/harness.h, fuzz/fuzz.bzl): the model-file and
+# data-set readers, and the feature-set name. `tools/dev.sh fuzz` runs the
+# :*_fuzzer binaries (clang, --config=fuzz); the :*_fuzz_replay_test tests
+# run every corpus file with gcc.
+kinoplan_fuzz_harness(
+    name = "mlp",
+    src = "fuzz/mlp_fuzzer.cc",
+    corpus = "fuzz/corpus/mlp",
     deps = [
         ":car_model",
         ":dataset",
         ":mlp",
         ":mlp_io",
-        "//fuzz:harness",
         "//third_party:absl_strings",
         "//third_party:eigen",
     ],
-    alwayslink = True,
 )
 
-cc_binary(
-    name = "mlp_fuzzer",
-    testonly = True,
-    tags = ["manual"],
-    deps = [":mlp_fuzz_target"],
-)
-
-cc_test(
-    name = "mlp_fuzz_replay_test",
-    size = "small",
-    args = ["learning/fuzz/corpus/mlp"],
-    data = glob(["fuzz/corpus/mlp/*"]),
-    deps = [
-        ":mlp_fuzz_target",
-        "//fuzz:replay_test_main",
-    ],
-)
-
-cc_library(
-    name = "dataset_fuzz_target",
-    testonly = True,
-    srcs = ["fuzz/dataset_fuzzer.cc"],
+kinoplan_fuzz_harness(
+    name = "dataset",
+    src = "fuzz/dataset_fuzzer.cc",
+    corpus = "fuzz/corpus/dataset",
     deps = [
         ":dataset",
-        "//fuzz:harness",
         "//third_party:absl_strings",
     ],
-    alwayslink = True,
 )
 
-cc_binary(
-    name = "dataset_fuzzer",
-    testonly = True,
-    tags = ["manual"],
-    deps = [":dataset_fuzz_target"],
-)
-
-cc_test(
-    name = "dataset_fuzz_replay_test",
-    size = "small",
-    args = ["learning/fuzz/corpus/dataset"],
-    data = glob(["fuzz/corpus/dataset/*"]),
+kinoplan_fuzz_harness(
+    name = "car_feature_set",
+    src = "fuzz/car_feature_set_fuzzer.cc",
+    corpus = "fuzz/corpus/car_feature_set",
     deps = [
-        ":dataset_fuzz_target",
-        "//fuzz:replay_test_main",
+        ":car_model",
+        "//third_party:absl_strings",
     ],
 )
 
@@ -219,35 +191,5 @@ cc_binary(
         ":mlp_io",
         "//base:atomic_file",
         "//third_party:eigen",
-    ],
-)
-
-cc_library(
-    name = "car_feature_set_fuzz_target",
-    testonly = True,
-    srcs = ["fuzz/car_feature_set_fuzzer.cc"],
-    deps = [
-        ":car_model",
-        "//fuzz:harness",
-        "//third_party:absl_strings",
-    ],
-    alwayslink = True,
-)
-
-cc_binary(
-    name = "car_feature_set_fuzzer",
-    testonly = True,
-    tags = ["manual"],
-    deps = [":car_feature_set_fuzz_target"],
-)
-
-cc_test(
-    name = "car_feature_set_fuzz_replay_test",
-    size = "small",
-    args = ["learning/fuzz/corpus/car_feature_set"],
-    data = glob(["fuzz/corpus/car_feature_set/*"]),
-    deps = [
-        ":car_feature_set_fuzz_target",
-        "//fuzz:replay_test_main",
     ],
 )
