@@ -381,7 +381,8 @@ TEST(ScenarioTest, RejectsDuplicateKeys) {
   ExpectRejected(text, {"bad.json: obstacles[0].circle.radius: duplicate key"});
 }
 
-// Found while fuzzing the loader (collision/fuzz/): the duplicate-key check
+// Found while writing the fuzz harness (collision/fuzz/; libFuzzer's inputs
+// are too small to show it): the duplicate-key check
 // compared each key with every earlier key of its object, so a 2.6 MB file
 // with 200,000 keys took 230 s to refuse (50,000 keys: 31 s). Keys are now
 // hashed; the message lists the first unknown fields and counts the rest.
@@ -400,7 +401,7 @@ TEST(ScenarioTest, ManyUnknownFieldsAreRefusedQuicklyWithABoundedMessage) {
   ExpectRejected(text, {"bad.json: k7: duplicate key"});
 }
 
-// Found while fuzzing the loader: nesting had no cap, so a 10 MB file of
+// Found while writing the fuzz harness: nesting had no cap, so a 10 MB file of
 // nested arrays took 43 s and 900 MB to refuse. Now 32 levels at most.
 TEST(ScenarioTest, DeepNestingIsRefusedNamingTheField) {
   const int n = 1000000;

@@ -131,9 +131,11 @@ TEST(MlpIoTest, InvalidModelsAreNotWritten) {
   EXPECT_FALSE(SaveMlp(TmpPath("nan.kpnn"), file).ok());
 }
 
-// Found by the fuzz harness (learning/fuzz/): the reader allocated each
-// layer's weights before checking that the payload holds them, so a corrupt
-// size field made it allocate up to 32 GiB (std::bad_alloc, or an OOM kill).
+// Found while writing the fuzz harness (learning/fuzz/), confirmed with it
+// (ASan: out of memory): the reader allocated each layer's weights before
+// checking that the payload holds them, so a corrupt size field made it
+// allocate up to 32 GiB (std::bad_alloc). The trigger needs about 1 MiB of
+// payload, more than libFuzzer's inputs, hence this test.
 // Here sizes 1-65536-65536-1 with the first layer's numbers present (1 MiB)
 // would allocate 32 GiB for the second layer: refused up front instead.
 TEST(MlpIoTest, AShapeThePayloadDoesNotHoldIsRefusedBeforeAllocating) {
