@@ -1,5 +1,7 @@
 # collision/: scenario files, obstacles and collision queries.
 # Depends on nothing of ours except //base.
+load("//fuzz:fuzz.bzl", "kinoplan_fuzz_harness")
+
 package(default_visibility = ["//visibility:public"])
 
 # Exact 2-D primitives (segment vs disc / box / rounded box, signed distances).
@@ -145,5 +147,22 @@ cc_test(
         ":random_scenario",
         ":scenario",
         "//third_party:gtest_main",
+    ],
+)
+
+# --- Fuzzing (issue 10; fuzz/harness.h, fuzz/fuzz.bzl): the scenario loader.
+# `tools/dev.sh fuzz` runs :scenario_fuzzer (clang, --config=fuzz);
+# :scenario_fuzz_replay_test runs every corpus file with gcc.
+kinoplan_fuzz_harness(
+    name = "scenario",
+    src = "fuzz/scenario_fuzzer.cc",
+    corpus = "fuzz/corpus/scenario",
+    seed_data = ["//data:scenarios"],
+    seed_dirs = ["data/scenarios"],
+    deps = [
+        ":scenario",
+        "//third_party:absl_status",
+        "//third_party:absl_strings",
+        "//third_party:eigen",
     ],
 )

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstddef>
 #include <string>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -24,6 +25,10 @@ using Json = nlohmann::json;
 constexpr char kFormat[] = "kinoplan.scenario/1";
 constexpr char kDoubleIntegrator[] = "double_integrator_2d";
 constexpr char kCar[] = "kinematic_car";
+// Deepest nesting of objects and arrays accepted: a scenario needs 5
+// (obstacles[i].circle.center[j]). Without a cap, a 10 MB file of nested
+// arrays took 43 s and 900 MB to refuse.
+constexpr std::size_t kMaxScenarioDepth = 32;
 
 // ---------------------------------------------------------------------------
 // Pass 1: a SAX pass over the text that finds the first syntax error (with
@@ -35,6 +40,7 @@ class CheckingSax : public nlohmann::json_sax<Json> {
   // Set when the pass stops; `error_path` is the field being read.
   bool failed = false;
   bool duplicate = false;
+  bool too_deep = false;
   std::size_t error_offset = 0;  // bytes read when the error was seen
   std::string error_path;
   std::string error_what;
@@ -47,18 +53,18 @@ class CheckingSax : public nlohmann::json_sax<Json> {
   bool string(string_t&) override { return ValueDone(); }
   bool binary(binary_t&) override { return ValueDone(); }
   bool start_object(std::size_t) override {
+    if (!Enter()) return false;
     frames_.push_back(Frame{true, 0, {}, {}});
     return true;
   }
   bool key(string_t& k) override {
     Frame& f = frames_.back();
-    if (std::find(f.seen.begin(), f.seen.end(), k) != f.seen.end()) {
+    if (!f.seen.insert(k).second) {
       f.key = k;
       failed = duplicate = true;
       error_path = Path();
       return false;
     }
-    f.seen.push_back(k);
     f.key = k;
     return true;
   }
@@ -67,6 +73,7 @@ class CheckingSax : public nlohmann::json_sax<Json> {
     return ValueDone();
   }
   bool start_array(std::size_t) override {
+    if (!Enter()) return false;
     frames_.push_back(Frame{false, 0, {}, {}});
     return true;
   }
@@ -88,8 +95,18 @@ class CheckingSax : public nlohmann::json_sax<Json> {
     bool object;
     std::size_t index;              // arrays: index of the value being read
     std::string key;                // objects: key of the value being read
-    std::vector<std::string> seen;  // objects: keys so far
+    // objects: keys so far (hashed: an object with n keys is checked in
+    // O(n); a list made a 600 KB file of 50,000 keys take 31 s)
+    std::unordered_set<std::string> seen;
   };
+
+  // Refuses to nest deeper than kMaxScenarioDepth.
+  bool Enter() {
+    if (frames_.size() < kMaxScenarioDepth) return true;
+    failed = too_deep = true;
+    error_path = Path();
+    return false;
+  }
 
   bool ValueDone() {
     if (!frames_.empty()) {
@@ -217,12 +234,20 @@ class Reader {
     if (!j.is_object()) {
       return Error(path, absl::StrCat("expected an object, got ", TypeName(j)));
     }
+    // At most kMaxListed names in the message, then how many more.
+    constexpr std::size_t kMaxListed = 8;
     std::vector<std::string> unknown;
+    std::size_t more = 0;
     for (auto it = j.begin(); it != j.end(); ++it) {
       if (std::find(allowed.begin(), allowed.end(), it.key()) == allowed.end()) {
-        unknown.push_back(Join(path, it.key()));
+        if (unknown.size() < kMaxListed) {
+          unknown.push_back(Join(path, it.key()));
+        } else {
+          ++more;
+        }
       }
     }
+    if (more > 0) unknown.push_back(absl::StrCat("and ", more, " more"));
     if (!unknown.empty()) {
       return Error(absl::StrJoin(unknown, ", "),
                    absl::StrCat(unknown.size() == 1 ? "unknown field" : "unknown fields",
@@ -649,6 +674,12 @@ absl::StatusOr<Scenario> ParseScenario(absl::string_view json_text,
       return absl::InvalidArgumentError(
           absl::StrCat(source_name, ": ", sax.error_path,
                        ": duplicate key (each field may appear once)"));
+    }
+    if (sax.too_deep) {
+      return absl::InvalidArgumentError(
+          absl::StrCat(source_name, ": ", sax.error_path.empty() ? "(top level)" : sax.error_path,
+                       ": objects and arrays nested deeper than ", kMaxScenarioDepth,
+                       " levels (a scenario needs 5)"));
     }
     return SyntaxError(json_text, source_name, sax);
   }

@@ -381,6 +381,41 @@ TEST(ScenarioTest, RejectsDuplicateKeys) {
   ExpectRejected(text, {"bad.json: obstacles[0].circle.radius: duplicate key"});
 }
 
+// Found while writing the fuzz harness (collision/fuzz/; libFuzzer's inputs
+// are too small to show it): the duplicate-key check
+// compared each key with every earlier key of its object, so a 2.6 MB file
+// with 200,000 keys took 230 s to refuse (50,000 keys: 31 s). Keys are now
+// hashed; the message lists the first unknown fields and counts the rest.
+TEST(ScenarioTest, ManyUnknownFieldsAreRefusedQuicklyWithABoundedMessage) {
+  Json j = Base();
+  for (int i = 0; i < 200000; ++i) j["k" + std::to_string(i)] = 0;
+  std::string text = j.dump();
+  absl::StatusOr<Scenario> s = ParseScenario(text, "bad.json");
+  ASSERT_FALSE(s.ok());
+  EXPECT_THAT(std::string(s.status().message()),
+              HasSubstr("bad.json: k0, k1, k10, k100, k1000, k10000, k100000, k100001, and "
+                        "199992 more: unknown fields (allowed at the top level: format,"));
+  EXPECT_LT(s.status().message().size(), 400u);
+  text.back() = ',';
+  text += "\"k7\": 1}";
+  ExpectRejected(text, {"bad.json: k7: duplicate key"});
+}
+
+// Found while writing the fuzz harness: nesting had no cap, so a 10 MB file of
+// nested arrays took 43 s and 900 MB to refuse. Now 32 levels at most.
+TEST(ScenarioTest, DeepNestingIsRefusedNamingTheField) {
+  const int n = 1000000;
+  std::string text = "{\"format\": \"kinoplan.scenario/1\", \"name\": ";
+  text += std::string(n, '[') + std::string(n, ']') + "}";
+  ExpectRejected(text, {"bad.json: name[0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0]"
+                        "[0][0][0][0][0][0][0][0][0][0][0][0]: objects and arrays nested deeper "
+                        "than 32 levels (a scenario needs 5)"});
+  // 32 levels are read (and refused for what they hold, not for the depth).
+  text = "{\"format\": \"kinoplan.scenario/1\", \"name\": ";
+  text += std::string(31, '[') + std::string(31, ']') + "}";
+  ExpectRejected(text, {"bad.json: name: expected a string, got an array"});
+}
+
 TEST(ScenarioTest, RejectsNegativeRadii) {
   Json j = Base();
   j["obstacles"][3]["circle"]["radius"] = -1;

@@ -1,3 +1,5 @@
+load("//fuzz:fuzz.bzl", "kinoplan_fuzz_harness")
+
 package(default_visibility = ["//visibility:public"])
 
 # --- dataset (owner: ipopt): optimal-trajectory data sets, file format and reader.
@@ -20,6 +22,7 @@ cc_test(
     deps = [
         ":dataset",
         "//base:atomic_file",
+        "//third_party:absl_strings",
         "//third_party:gtest_main",
     ],
 )
@@ -75,6 +78,7 @@ cc_test(
     name = "mlp_io_test",
     srcs = ["mlp_io_test.cc"],
     deps = [
+        ":dataset",
         ":mlp_io",
         "//base:atomic_file",
         "//third_party:gtest_main",
@@ -134,5 +138,58 @@ cc_test(
         ":car_model",
         ":mlp_io",
         "//third_party:gtest_main",
+    ],
+)
+
+# --- Fuzzing (issue 10; fuzz/harness.h, fuzz/fuzz.bzl): the model-file and
+# data-set readers, and the feature-set name. `tools/dev.sh fuzz` runs the
+# :*_fuzzer binaries (clang, --config=fuzz); the :*_fuzz_replay_test tests
+# run every corpus file with gcc.
+kinoplan_fuzz_harness(
+    name = "mlp",
+    src = "fuzz/mlp_fuzzer.cc",
+    corpus = "fuzz/corpus/mlp",
+    deps = [
+        ":car_model",
+        ":dataset",
+        ":mlp",
+        ":mlp_io",
+        "//third_party:absl_strings",
+        "//third_party:eigen",
+    ],
+)
+
+kinoplan_fuzz_harness(
+    name = "dataset",
+    src = "fuzz/dataset_fuzzer.cc",
+    corpus = "fuzz/corpus/dataset",
+    deps = [
+        ":dataset",
+        "//third_party:absl_strings",
+    ],
+)
+
+kinoplan_fuzz_harness(
+    name = "car_feature_set",
+    src = "fuzz/car_feature_set_fuzzer.cc",
+    corpus = "fuzz/corpus/car_feature_set",
+    deps = [
+        ":car_model",
+        "//third_party:absl_strings",
+    ],
+)
+
+# Writes the seed corpora above with the real writers (valid files and
+# near-misses): bazel run //learning:make_fuzz_seeds -- $PWD/learning/fuzz/corpus
+cc_binary(
+    name = "make_fuzz_seeds",
+    srcs = ["fuzz/make_seeds.cc"],
+    deps = [
+        ":car_model",
+        ":dataset",
+        ":mlp",
+        ":mlp_io",
+        "//base:atomic_file",
+        "//third_party:eigen",
     ],
 )
