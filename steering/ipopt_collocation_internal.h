@@ -17,7 +17,9 @@
 #ifndef KINOPLAN_STEERING_IPOPT_COLLOCATION_INTERNAL_H_
 #define KINOPLAN_STEERING_IPOPT_COLLOCATION_INTERNAL_H_
 
+#include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -26,7 +28,6 @@
 #include "dynamics/running_cost.h"
 #include "dynamics/system.h"
 #include "steering/ipopt_collocation.h"
-#include <functional>
 
 namespace kinoplan::internal {
 

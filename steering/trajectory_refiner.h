@@ -76,6 +76,7 @@
 #ifndef KINOPLAN_STEERING_TRAJECTORY_REFINER_H_
 #define KINOPLAN_STEERING_TRAJECTORY_REFINER_H_
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
