@@ -172,6 +172,11 @@ IpoptCollocationOptions TrajectoryRefinerOptions::DefaultIpoptOptions() {
   o.max_iterations = 500;
   o.max_cpu_seconds = 10.0;
   o.tolerance = 1e-9;
+  // The first round starts from a feasible (planned) trajectory: a smaller
+  // barrier than Ipopt's 0.1 saves a third of its iterations (measured on
+  // the shipped plans: 28 -> 18 on di_forest, 21 -> 15 on car_forest;
+  // 1e-3 was no better and changed di_forest's local optimum).
+  o.mu_init = 0.01;
   return o;
 }
 

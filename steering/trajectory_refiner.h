@@ -121,7 +121,8 @@ struct TrajectoryRefinerOptions {
   // Final time bounds relative to the initial duration.
   double tf_min_factor = 0.05;      // in (0, 1]
   double tf_max_factor = 5.0;       // >= 1
-  // The Ipopt side: tolerance, iterations, CPU per solve, mu_init, ...
+  // The Ipopt side: tolerance, iterations, CPU per solve, mu_init (0.01
+  // here), ...
   // (intervals, tf bounds, sampling and bound tolerance are set by the
   // refiner: samples <= 0.05 s apart, bounds to 1e-9, end error <= 1e-6).
   IpoptCollocationOptions ipopt = DefaultIpoptOptions();
