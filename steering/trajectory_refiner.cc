@@ -195,6 +195,12 @@ absl::Status TrajectoryRefinerOptions::Validate() const {
   if (max_rounds < 1) return bad("max_rounds must be >= 1");
   if (!(round_tolerance >= 0)) return bad("round_tolerance must be >= 0");
   if (!(near_distance > 0)) return bad("near_distance must be > 0");
+  if (!(warm_mu_init > 0) || !std::isfinite(warm_mu_init)) {
+    return bad("warm_mu_init must be finite and > 0");
+  }
+  if (!(warm_bound_push > 0) || !(warm_bound_push <= 0.5)) {
+    return bad("warm_bound_push must be in (0, 0.5]");
+  }
   if (!(state_bound_margin >= 0) || !std::isfinite(state_bound_margin)) {
     return bad("state_bound_margin must be finite and >= 0");
   }

@@ -106,8 +106,8 @@ struct TrajectoryRefinerOptions {
   double round_tolerance = 1e-6;    // relative cost change that ends them (>= 0)
   // Ipopt's mu_init and bound_push for the rounds after the first, which
   // start from the previous round's optimum (the first uses ipopt's).
-  double warm_mu_init = 1e-5;
-  double warm_bound_push = 1e-6;
+  double warm_mu_init = 1e-5;       // > 0
+  double warm_bound_push = 1e-6;    // in (0, 0.5]
   double near_distance = 1.5;       // [m] obstacles imposed at points closer than this (> 0)
   // Grow each point's obstacle margin so that the chord to its neighbours
   // keeps the margin from a circular arc (see "Obstacles" above). Off, the
@@ -139,7 +139,7 @@ struct RefinementProblem {
   Eigen::Vector2d goal_position = Eigen::Vector2d::Zero();
   double goal_tolerance = 0.0;              // >= 0; 0: the end position exactly
   std::optional<StateVector> goal_state;    // full goal state (then goal_* are ignored)
-  double safety_margin = 0.02;              // [m] >= 0, at knots and midpoints
+  double safety_margin = 0.03;              // [m] >= 0, at knots and midpoints (+ chord margin)
   int edges = 1;                            // the initial trajectory's edges (mesh rule)
   int intervals = 0;                        // > 0: this N instead of the mesh rule
 };
