@@ -118,6 +118,7 @@ BENCHMARKS=(
   //steering:ipopt_benchmark
   //learning:mlp_benchmark
   //planning:planner_benchmark
+  //planning:refine_benchmark
 )
 
 cmd="${1:-}"
