@@ -143,7 +143,10 @@ cc_library(
 cc_library(
     name = "fmt_star",
     srcs = ["fmt_star.cc"],
-    hdrs = ["fmt_star.h"],
+    hdrs = [
+        "fmt_search.h",
+        "fmt_star.h",
+    ],
     deps = [
         ":connect",
         ":connection_radius",
@@ -153,6 +156,38 @@ cc_library(
         ":sample_set",
         ":sampler",
         "//base:check",
+        "//third_party:absl_status",
+        "//third_party:absl_strings",
+    ],
+)
+
+cc_library(
+    name = "exact_rewire",
+    srcs = ["exact_rewire.cc"],
+    hdrs = ["exact_rewire.h"],
+    deps = [
+        ":connect",
+        ":planner",
+        ":problem",
+        ":tree",
+        "//base:check",
+    ],
+)
+
+cc_library(
+    name = "fmt_pff",
+    srcs = ["fmt_pff.cc"],
+    hdrs = ["fmt_pff.h"],
+    deps = [
+        ":connect",
+        ":connection_radius",
+        ":exact_rewire",
+        ":fmt_star",
+        ":goal_region",
+        ":planner",
+        ":problem",
+        ":sample_set",
+        ":sampler",
         "//third_party:absl_status",
         "//third_party:absl_strings",
     ],
@@ -357,6 +392,7 @@ cc_library(
     srcs = ["planner_registry.cc"],
     hdrs = ["planner_registry.h"],
     deps = [
+        ":fmt_pff",
         ":fmt_star",
         ":kino_rrt_star",
         ":planner",
@@ -387,6 +423,7 @@ cc_test(
     size = "small",
     srcs = ["planner_registry_test.cc"],
     deps = [
+        ":fmt_pff",
         ":fmt_star",
         ":kino_rrt_star",
         ":planner_registry",
@@ -520,4 +557,40 @@ sh_test(
     srcs = ["refine_benchmark_smoke_test.sh"],
     args = ["$(location :refine_benchmark)"],
     data = [":refine_benchmark"],
+)
+
+cc_test(
+    name = "exact_rewire_test",
+    size = "small",
+    srcs = ["exact_rewire_test.cc"],
+    data = [
+        "//data:scenarios",
+        "testdata/di_open.json",
+    ],
+    deps = [
+        ":connect",
+        ":edge_checker",
+        ":exact_rewire",
+        ":fmt_star",
+        ":goal_region",
+        ":sample_set",
+        ":setup",
+        ":solution_check",
+        "//third_party:gtest_main",
+    ],
+)
+
+cc_test(
+    name = "fmt_pff_test",
+    size = "medium",
+    srcs = ["fmt_pff_test.cc"],
+    data = ["//data:scenarios"],
+    deps = [
+        ":fmt_pff",
+        ":fmt_star",
+        ":planner_testing",
+        ":setup",
+        ":solution_check",
+        "//third_party:gtest_main",
+    ],
 )

@@ -6,6 +6,8 @@
 // steering connects to a sample:
 //
 //   FmtStar pff(FmtStarOptions::Pff());      // positions; SegCostPartial + SteerPartial
+//                                            // (registry name "fmt_pff_paper": the paper's
+//                                            // Algorithm 1; kinoplan's "fmt_pff" is fmt_pff.h)
 //   FmtStar fmt(FmtStarOptions::Full());     // full states; SegCostFull + SteerFull
 //   PlannerResult r = pff.Solve(problem, Termination{});
 //
@@ -106,7 +108,7 @@ class FmtStar final : public Planner {
   explicit FmtStar(FmtStarOptions options) : options_(options) {}
 
   std::string name() const override {
-    return options_.sample_space == FmtStarOptions::SampleSpace::kPartial ? "fmt_pff" : "fmt";
+    return options_.sample_space == FmtStarOptions::SampleSpace::kPartial ? "fmt_pff_paper" : "fmt";
   }
   const FmtStarOptions& options() const { return options_; }
 

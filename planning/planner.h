@@ -134,7 +134,7 @@ class Planner {
  public:
   virtual ~Planner() = default;
 
-  // "fmt_pff", "fmt", "kino_rrt_star".
+  // "fmt_pff", "fmt_pff_paper", "fmt", "kino_rrt_star".
   virtual std::string name() const = 0;
 
   PlannerResult Solve(const PlanningProblem& problem, const Termination& termination);

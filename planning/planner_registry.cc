@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
+#include "planning/fmt_pff.h"
 #include "planning/fmt_star.h"
 #include "planning/kino_rrt_star.h"
 
@@ -32,8 +33,15 @@ absl::StatusOr<std::unique_ptr<Planner>> MakeFmt(FmtStarOptions o, const Planner
   return Validated<FmtStar>(o);
 }
 
-absl::StatusOr<std::unique_ptr<Planner>> MakeFmtPff(const PlannerConfig& c) {
+absl::StatusOr<std::unique_ptr<Planner>> MakeFmtPffPaper(const PlannerConfig& c) {
   return MakeFmt(FmtStarOptions::Pff(), c);
+}
+
+absl::StatusOr<std::unique_ptr<Planner>> MakeFmtPff(const PlannerConfig& c) {
+  FmtPffOptions o;
+  o.fmt = WithConfig(FmtStarOptions::Pff(), c);
+  o.fmt.num_samples = c.samples;
+  return Validated<FmtPff>(o);
 }
 
 absl::StatusOr<std::unique_ptr<Planner>> MakeFmtFull(const PlannerConfig& c) {
@@ -50,8 +58,14 @@ absl::StatusOr<std::unique_ptr<Planner>> MakeKinoRrtStar(const PlannerConfig& c)
 
 const std::vector<PlannerEntry>& PlannerEntries() {
   static const std::vector<PlannerEntry>* const entries = new std::vector<PlannerEntry>{
-      {"fmt_pff", "FMT*PFF: samples positions, connects with the PFF steering (the paper)", false,
-       &MakeFmtPff},
+      {"fmt_pff",
+       "kinoplan's FMT*PFF: Algorithm 1 + radius floor 3 m + exact TPBVP rewire of the tree "
+       "(exact steering) + doubling batches under a time limit; anytime",
+       true, &MakeFmtPff},
+      {"fmt_pff_paper",
+       "FMT*PFF exactly as the paper's Algorithm 1: samples positions, connects with the PFF "
+       "steering",
+       false, &MakeFmtPffPaper},
       {"fmt", "kinodynamic FMT*: samples full states, connects with the full TPBVP", false,
        &MakeFmtFull},
       {"kino_rrt_star", "Kino-RRT*: PFF extension, full-TPBVP rewiring; anytime", true,

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "gtest/gtest.h"
+#include "planning/fmt_pff.h"
 #include "planning/fmt_star.h"
 #include "planning/kino_rrt_star.h"
 
@@ -45,8 +46,16 @@ TEST(PlannerRegistryTest, TheConfigReachesThePlannersOptions) {
   int checked = 0;
   for (const std::string& name : PlannerNames()) {
     std::unique_ptr<Planner> p = MakePlanner(name, c).value();
-    if (const auto* fmt = dynamic_cast<const FmtStar*>(p.get())) {
-      const FmtStarOptions& o = fmt->options();
+    const FmtStarOptions* fmt_options = nullptr;
+    if (const auto* fmt = dynamic_cast<const FmtStar*>(p.get())) fmt_options = &fmt->options();
+    if (const auto* pff = dynamic_cast<const FmtPff*>(p.get())) {
+      fmt_options = &pff->options().fmt;
+      EXPECT_EQ(pff->options().radius_floor, FmtPffOptions{}.radius_floor);
+      EXPECT_EQ(pff->options().rewire_radius, FmtPffOptions{}.rewire_radius);
+      EXPECT_TRUE(FindPlanner(name)->anytime);
+    }
+    if (fmt_options != nullptr) {
+      const FmtStarOptions& o = *fmt_options;
       EXPECT_EQ(o.num_samples, c.samples);
       EXPECT_EQ(o.seed, c.seed);
       EXPECT_EQ(o.radius, c.radius);
@@ -54,7 +63,7 @@ TEST(PlannerRegistryTest, TheConfigReachesThePlannersOptions) {
       EXPECT_EQ(o.max_radius, c.max_radius);
       EXPECT_EQ(o.collision_resolution_s, c.collision_resolution_s);
       EXPECT_EQ(o.radius_eta, FmtStarOptions{}.radius_eta);  // the rest: defaults
-      EXPECT_EQ(o.sample_space == FmtStarOptions::SampleSpace::kPartial, name == "fmt_pff");
+      EXPECT_EQ(o.sample_space == FmtStarOptions::SampleSpace::kPartial, name != "fmt");
       ++checked;
     } else if (const auto* rrt = dynamic_cast<const KinoRrtStar*>(p.get())) {
       const KinoRrtStarOptions& o = rrt->options();
@@ -69,7 +78,7 @@ TEST(PlannerRegistryTest, TheConfigReachesThePlannersOptions) {
       ++checked;
     }
   }
-  EXPECT_GE(checked, 3);
+  EXPECT_GE(checked, 4);
 }
 
 TEST(PlannerRegistryTest, UnknownNameListsTheNames) {

@@ -1,0 +1,124 @@
+// The exact rewire pass on solved fmt_pff_paper trees: never costlier than
+// the tree's own solution, every edge of the new path valid (EdgeChecker)
+// and continuous, the tree's costs still true, and the rewired solution
+// passing the independent CheckSolution; on an open world strictly better
+// than Algorithm 1's tree; a bound below every path leaves the tree as it was.
+#include "planning/exact_rewire.h"
+
+#include <limits>
+#include <string>
+
+#include "gtest/gtest.h"
+#include "planning/connect.h"
+#include "planning/edge_checker.h"
+#include "planning/fmt_star.h"
+#include "planning/goal_region.h"
+#include "planning/sample_set.h"
+#include "planning/setup.h"
+#include "planning/solution_check.h"
+
+namespace kinoplan {
+namespace {
+
+constexpr double kNoLimit = std::numeric_limits<double>::infinity();
+
+PlannerResult PaperTree(const PlanningProblem& problem, int n, uint64_t seed) {
+  FmtStarOptions o = FmtStarOptions::Pff();
+  o.num_samples = n;
+  o.seed = seed;
+  o.radius = 3.0;
+  return FmtStar(o).Solve(problem, Termination{});
+}
+
+struct Rewired {
+  ExactRewireOutcome outcome;
+  double before = 0.0;
+  PlannerResult result;
+};
+
+Rewired Rewire(const PlanningSetup& s, PlannerResult r, double bound_factor) {
+  const PlanningProblem& problem = s.problem();
+  Rewired out;
+  out.before = r.tree.node(r.goal_node).cost;
+  SampleSet goal_set(problem, *GoalTarget(problem));
+  Connector connect(problem, 0.3, 0.01, &r.stats);
+  const internal::Deadline deadline(kNoLimit);
+  out.outcome = ExactRewire(problem, goal_set.Target(SampleSet::kGoal), 8.0,
+                            out.before * bound_factor, deadline, &connect, &r.stats, &r.tree,
+                            r.goal_node);
+  out.result = std::move(r);
+  return out;
+}
+
+void ExpectValidTreeAndPath(const PlanningSetup& s, const PlannerResult& r) {
+  const PlanningProblem& problem = s.problem();
+  for (int i = 1; i < r.tree.size(); ++i) {
+    const TreeNode& n = r.tree.node(i);
+    ASSERT_NEAR(n.cost, r.tree.node(n.parent).cost + n.edge.cost, 1e-9 * (1 + n.cost)) << i;
+  }
+  EdgeChecker edges(*problem.system, *problem.collision, 0.01);
+  for (int v : r.tree.PathNodes(r.goal_node)) {
+    if (v == 0) continue;
+    const TreeNode& n = r.tree.node(v);
+    EXPECT_TRUE(edges.Valid(n.edge.trajectory)) << "path edge into node " << v;
+    EXPECT_LE((n.edge.trajectory.x.front() - r.tree.node(n.parent).state).cwiseAbs().maxCoeff(),
+              1e-6);
+  }
+  const Trajectory path = r.tree.PathTo(r.goal_node);
+  const absl::Status check =
+      CheckSolution(problem, s.exact_checker(), path, r.tree.node(r.goal_node).cost);
+  EXPECT_TRUE(check.ok()) << check;
+}
+
+class ExactRewireTest : public testing::TestWithParam<std::string> {};
+
+TEST_P(ExactRewireTest, NeverCostlierEveryEdgeValidSolutionChecked) {
+  auto s = LoadPlanningSetup("data/scenarios/" + GetParam() + ".json", {}).value();
+  for (uint64_t seed : {1, 2}) {
+    PlannerResult r = PaperTree(s->problem(), 500, seed);
+    ASSERT_TRUE(r.solved()) << r.message;
+    const Rewired w = Rewire(*s, std::move(r), 1 + 1e-9);
+    EXPECT_FALSE(w.outcome.timed_out);
+    EXPECT_LE(w.outcome.cost, w.before);
+    EXPECT_EQ(w.outcome.cost, w.result.tree.node(w.result.goal_node).cost);
+    EXPECT_EQ(w.outcome.improved, w.outcome.cost < w.before);
+    EXPECT_GT(w.outcome.settled, 0);
+    ExpectValidTreeAndPath(*s, w.result);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, ExactRewireTest, testing::Values("di_forest", "di_walls"));
+
+TEST(ExactRewire, OpenWorldBeatsTheTree) {
+  auto s = LoadPlanningSetup("planning/testdata/di_open.json", {}).value();
+  PlannerResult r = PaperTree(s->problem(), 300, 1);
+  ASSERT_TRUE(r.solved()) << r.message;
+  const Rewired w = Rewire(*s, std::move(r), 1 + 1e-9);
+  EXPECT_TRUE(w.outcome.improved);
+  EXPECT_LT(w.outcome.cost, w.before);
+  EXPECT_GT(w.outcome.reparented, 0);
+  ExpectValidTreeAndPath(*s, w.result);
+  // Without obstacles the goal edge straight from the start is in the graph:
+  // the optimum over the graph is at most the obstacle-free optimum from the root.
+  const double direct = s->steering().SegCostPartial(s->problem().start, *GoalTarget(s->problem()));
+  EXPECT_LE(w.outcome.cost, direct * (1 + 1e-9));
+}
+
+TEST(ExactRewire, BoundBelowEveryPathLeavesTheTree) {
+  auto s = LoadPlanningSetup("data/scenarios/di_forest.json", {}).value();
+  PlannerResult r = PaperTree(s->problem(), 300, 1);
+  ASSERT_TRUE(r.solved()) << r.message;
+  const Tree before = r.tree;
+  const Rewired w = Rewire(*s, std::move(r), 0.1);
+  EXPECT_FALSE(w.outcome.improved);
+  EXPECT_EQ(w.outcome.reparented, 0);
+  EXPECT_EQ(w.outcome.cost, w.before);
+  ASSERT_EQ(w.result.tree.size(), before.size());
+  for (int i = 0; i < before.size(); ++i) {
+    EXPECT_EQ(w.result.tree.node(i).parent, before.node(i).parent);
+    EXPECT_EQ(w.result.tree.node(i).cost, before.node(i).cost);
+  }
+}
+
+}  // namespace
+}  // namespace kinoplan

@@ -1,0 +1,106 @@
+// kinoplan's FMT*PFF: Algorithm 1 of Zheng & Tsiotras (planning/fmt_star.h,
+// registry name "fmt_pff_paper") plus the deviations below, chosen by
+// measurement (docs/results/fmt_pff_lab.md on branch fmtpff, held-out seeds
+// and worlds; docs/results/README.md).
+//
+//   FmtPffOptions o;  o.fmt.num_samples = 1000;  o.fmt.seed = 1;
+//   FmtPff planner(o);
+//   PlannerResult fixed = planner.Solve(problem, Termination{});   // one batch of 1000
+//   Termination stop;  stop.time_limit_s = 1.0;
+//   PlannerResult any = planner.Solve(problem, stop);   // batches 1000, 2000, 4000, ... ; the best
+//
+// Per batch b (n_b = fmt.num_samples * 2^b):
+//  - samples: the first n_b draws of ONE stream (Rng(seed), the position
+//    sampler of sample_set.h's DrawSamples), so batch 0 draws exactly what
+//    fmt_pff_paper draws; a batch adds n_b - n_{b-1} draws to the set;
+//  - r_b: the radius below (deviation 1);
+//  - Algorithm 1 unchanged (planning/fmt_search.h's FmtSearch) to the first
+//    goal connection: tree T_b;
+//  - with an exact TPBVP (steering.supports_full()), the exact rewire pass
+//    (deviation 2, planning/exact_rewire.h) on T_b, pruned with the best cost
+//    known over all batches;
+//  - the best solution is kept; each improvement is logged in
+//    result.anytime (time on Solve()'s clock, iteration = FMT expansions
+//    summed over the batches so far, cost): the FMT solution of a batch when
+//    it beats the best so far, then the rewired one when it is lower still.
+// The result's tree, samples and radius are those of the batch of the best
+// solution (the last batch when none solved); stats add over all batches.
+//
+// Deviation from Algorithm 1 (1), radius floor: r = min(max(rule(n), 3.0),
+//   min(fmt.max_radius, problem.max_radius)) for the default rule
+//   (fmt.radius == 0; an explicit radius is used as given). Why: PFF edges
+//   end with zero control and the velocity best for that edge alone, so
+//   chains of short edges build speed slowly; the rule's r falls below what
+//   a PFF chain needs at n ~ 700 on 20 x 20 m worlds and the cost then RISES
+//   with n (di_forest 18.4 at 250 -> 18.9 at 4000). Measured (lab, tuning
+//   seeds 101-103, n = 1000): di_forest 17.01 -> 15.54; the car (no exact
+//   TPBVP, only this deviation and the batches apply): car_forest 17.21 ->
+//   16.60, car_walls 22.81 -> 21.90 (1000 samples, seed 1).
+// Deviation from Algorithm 1 (2), exact rewire pass (only with
+//   supports_full()): after the first goal connection, the cheapest path
+//   over T_b's nodes with exact TPBVP edges within rewire_radius (8 m) and
+//   PFF goal edges from every node, A* with the obstacle-free cost-to-go
+//   (exact_rewire.h). Why: Algorithm 1 never rewires, and a PFF state's
+//   velocity is only good for its own edge; TPBVP edges spanning several FMT
+//   edges rebuild the speed. Never worse than T_b's solution. Measured (lab,
+//   held out, seeds 1-10, n = 1000, with deviation 1): di_forest 18.07 ->
+//   13.78, di_walls 30.43 -> 24.93; 20 held-out random worlds geo-mean
+//   14.27 -> 11.35. Cost: about 2x the time on open worlds, 10x on di_walls
+//   (the heuristic is weak behind walls).
+// Deviation from Algorithm 1 (3), anytime batches (only with a time limit):
+//   doubling batches from one sample stream, the best kept, until the time
+//   limit (checked inside the FMT loop and the rewire pass: a batch cut
+//   short keeps the best so far, kSolved if any). Without a time limit one
+//   batch of fmt.num_samples (a fixed-n run). Why: a planner that gets
+//   better with its budget; the batches are monotone by construction and,
+//   measured, each doubling lowers the median cost (lab: di_forest 16.01 /
+//   14.18 / 13.78 / 13.43 at 250..2000). Not reused across batches: the
+//   tree and neighbour lists (r changes with n; FMT's order is no prefix);
+//   reusing earlier trees' states in the rewire graph was measured (di_walls
+//   24.99 -> 24.94 at 1.3-2.6x the rewire time) and not adopted.
+#ifndef KINOPLAN_PLANNING_FMT_PFF_H_
+#define KINOPLAN_PLANNING_FMT_PFF_H_
+
+#include <string>
+
+#include "absl/status/status.h"
+#include "planning/fmt_star.h"
+#include "planning/planner.h"
+#include "planning/problem.h"
+
+namespace kinoplan {
+
+struct FmtPffOptions {
+  // Algorithm 1's options (sample_space must be kPartial); fmt.num_samples
+  // is the (first) batch's n.
+  FmtStarOptions fmt = FmtStarOptions::Pff();
+  // Deviation 1: floor on the default rule's radius; 0 = none; finite, >= 0.
+  double radius_floor = 3.0;
+  // Deviation 2 on/off (it also needs steering.supports_full()).
+  bool exact_rewire = true;
+  // TPBVP edges of the rewire pass between nodes within this distance; > 0.
+  double rewire_radius = 8.0;
+  // Anytime batches stop before n would exceed this; >= fmt.num_samples.
+  int max_samples = 1 << 22;
+
+  absl::Status Validate() const;
+};
+
+class FmtPff final : public Planner {
+ public:
+  explicit FmtPff(FmtPffOptions options) : options_(options) {}
+
+  std::string name() const override { return "fmt_pff"; }
+  const FmtPffOptions& options() const { return options_; }
+
+ private:
+  absl::Status ValidateFor(const PlanningProblem& problem) const override;
+  void DoSolve(const PlanningProblem& problem, const Termination& termination,
+               const internal::Deadline& deadline, PlannerResult* result) override;
+
+  FmtPffOptions options_;
+};
+
+}  // namespace kinoplan
+
+#endif  // KINOPLAN_PLANNING_FMT_PFF_H_

@@ -1,0 +1,133 @@
+// kinoplan's FMT*PFF (fmt_pff.h): with every deviation off it is
+// fmt_pff_paper bit for bit (the same sample stream); the rewire pass never
+// costs more than the same tree without it; batches (bounded by max_samples,
+// so deterministic) are monotone, logged strictly decreasing, the result
+// passes CheckSolution and the same seed gives the same plan; a time limit
+// returns the best so far.
+#include "planning/fmt_pff.h"
+
+#include <memory>
+#include <string>
+
+#include "gtest/gtest.h"
+#include "planning/fmt_star.h"
+#include "planning/planner_testing.h"
+#include "planning/setup.h"
+#include "planning/solution_check.h"
+
+namespace kinoplan {
+namespace {
+
+FmtPffOptions Options(int n, uint64_t seed) {
+  FmtPffOptions o;
+  o.fmt.num_samples = n;
+  o.fmt.seed = seed;
+  return o;
+}
+
+Termination Limit(double s) {
+  Termination t;
+  t.time_limit_s = s;
+  return t;
+}
+
+void ExpectChecked(const PlanningSetup& s, const PlannerResult& r) {
+  ASSERT_EQ(r.status, PlannerStatus::kSolved) << r.message;
+  const absl::Status check = CheckSolution(s.problem(), s.exact_checker(), r.solution, r.cost);
+  EXPECT_TRUE(check.ok()) << check;
+  ASSERT_FALSE(r.anytime.empty());
+  EXPECT_EQ(r.anytime.back().cost, r.cost);
+  for (size_t i = 1; i < r.anytime.size(); ++i) {
+    EXPECT_LT(r.anytime[i].cost, r.anytime[i - 1].cost) << i;
+    EXPECT_GE(r.anytime[i].time_s, r.anytime[i - 1].time_s) << i;
+    EXPECT_GE(r.anytime[i].iteration, r.anytime[i - 1].iteration) << i;
+  }
+}
+
+class FmtPffTest : public testing::TestWithParam<std::string> {
+ protected:
+  std::unique_ptr<PlanningSetup> Setup() const {
+    return LoadPlanningSetup("data/scenarios/" + GetParam() + ".json", {}).value();
+  }
+};
+
+TEST_P(FmtPffTest, DeviationsOffIsThePaperBitForBit) {
+  auto s = Setup();
+  FmtPffOptions o = Options(400, 3);
+  o.radius_floor = 0.0;
+  o.exact_rewire = false;
+  FmtStarOptions paper = FmtStarOptions::Pff();
+  paper.num_samples = 400;
+  paper.seed = 3;
+  ExpectSamePlan(FmtPff(o).Solve(s->problem(), {}), FmtStar(paper).Solve(s->problem(), {}));
+}
+
+TEST_P(FmtPffTest, RewireNeverCostsMoreThanTheSameTree) {
+  auto s = Setup();
+  for (uint64_t seed : {1, 2, 3}) {
+    FmtPffOptions off = Options(500, seed);
+    off.exact_rewire = false;
+    const PlannerResult a = FmtPff(off).Solve(s->problem(), {});
+    const PlannerResult b = FmtPff(Options(500, seed)).Solve(s->problem(), {});
+    ExpectChecked(*s, b);
+    ASSERT_TRUE(a.solved()) << a.message;
+    EXPECT_LE(b.cost, a.cost) << seed;
+    EXPECT_EQ(b.anytime.front().cost, a.cost) << "the FMT solution is logged first";
+    EXPECT_EQ(b.stats.samples, 500) << "no time limit: one batch";
+  }
+}
+
+TEST_P(FmtPffTest, BatchesAreMonotoneCheckedAndDeterministic) {
+  auto s = Setup();
+  FmtPffOptions o = Options(250, 1);
+  o.max_samples = 1000;  // batches 250, 500, 1000 within a limit never reached
+  const PlannerResult a = FmtPff(o).Solve(s->problem(), Limit(1000));
+  ExpectChecked(*s, a);
+  EXPECT_EQ(a.stats.samples, 1000);
+  const PlannerResult b = FmtPff(o).Solve(s->problem(), Limit(1000));
+  ExpectSamePlan(a, b);
+  ASSERT_EQ(a.anytime.size(), b.anytime.size());
+  for (size_t i = 0; i < a.anytime.size(); ++i) {
+    EXPECT_EQ(a.anytime[i].cost, b.anytime[i].cost);
+    EXPECT_EQ(a.anytime[i].iteration, b.anytime[i].iteration);
+  }
+  // Never worse than its first batch alone (the fixed-n run); on di_walls
+  // 250 samples of seed 1 reach no goal, and a later batch solves.
+  const PlannerResult first = FmtPff(Options(250, 1)).Solve(s->problem(), {});
+  if (first.solved()) {
+    EXPECT_LE(a.cost, first.cost);
+    EXPECT_EQ(a.anytime.front().cost, first.anytime.front().cost);
+  } else {
+    EXPECT_EQ(first.status, PlannerStatus::kNoSolution) << first.message;
+    EXPECT_GT(a.anytime.front().iteration, first.anytime.empty() ? 0 : 1);
+  }
+}
+
+TEST_P(FmtPffTest, TimeLimitReturnsTheBestSoFar) {
+  auto s = Setup();
+  const PlannerResult r = FmtPff(Options(250, 2)).Solve(s->problem(), Limit(0.3));
+  EXPECT_LT(r.stats.total_s, 1.5);  // generous: a hang, not a speed claim
+  if (r.solved()) ExpectChecked(*s, r);
+  else EXPECT_EQ(r.status, PlannerStatus::kTimedOut) << r.message;
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, FmtPffTest, testing::Values("di_forest", "di_walls"));
+
+TEST(FmtPffOptions, BadOptionsNameTheField) {
+  FmtPffOptions o;
+  o.radius_floor = -1;
+  EXPECT_NE(o.Validate().message().find("fmt_pff.radius_floor"), std::string::npos);
+  o = FmtPffOptions{};
+  o.rewire_radius = 0;
+  EXPECT_NE(o.Validate().message().find("fmt_pff.rewire_radius"), std::string::npos);
+  o = FmtPffOptions{};
+  o.max_samples = 10;
+  EXPECT_NE(o.Validate().message().find("fmt_pff.max_samples"), std::string::npos);
+  o = FmtPffOptions{};
+  o.fmt = FmtStarOptions::Full();
+  EXPECT_NE(o.Validate().message().find("sample_space"), std::string::npos);
+  EXPECT_TRUE(FmtPffOptions{}.Validate().ok());
+}
+
+}  // namespace
+}  // namespace kinoplan
