@@ -191,6 +191,7 @@ cc_binary(
         "//base:atomic_file",
         "//collision:scenario",
         "//planning:planner_registry",
+        "//planning:refine",
         "//planning:solution_check",
         "//third_party:absl_flags",
         "//third_party:absl_strings",

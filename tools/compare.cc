@@ -1,26 +1,43 @@
 // //tools:compare — cost against planning time for several planners.
 //
 //   compare --scenario=FILE [--planners=NAME,...] --seeds=K --out=DIR
-//           [--samples_list=250,500,1000,2000,4000] [--rrt_iterations=4000]
+//           [--samples_list=250,500,1000,2000,4000] [--time_limit=2] [--rrt_iterations=N]
+//           [--refine]
 //
-// --planners: names of planning/planner_registry.h (default: all of them).
-// Sweeps planning effort: a planner that is not anytime (the FMT* family)
-// runs once per seed and sample count; an anytime one (Kino-RRT*) runs once
-// per seed for --rrt_iterations and contributes its anytime log.
+// --planners: names of planning/planner_registry.h (default: the ones that
+// apply to the scenario, ApplicablePlanners: a car scenario runs only the
+// PFF planners). Sweeps planning effort:
+//  - a planner that is not anytime (fmt_pff_paper, fmt) runs once per seed
+//    and sample count of --samples_list: one point per count;
+//  - an anytime one (fmt_pff, kino_rrt_star) runs once per seed with the
+//    wall-clock budget --time_limit (the same for every anytime planner;
+//    0 = none) and contributes its anytime log: a curve. Its samples:
+//    Kino-RRT*'s iterations = --rrt_iterations (default: 4000 without a
+//    time limit, 10^7 with one, so the time is the budget); fmt_pff's first
+//    batch = the smallest of --samples_list (batches double from there).
+//  - --refine: every solution is also refined with planning/refine.h's
+//    RefinePlan, a series "<planner>+refine" (time = the planner's + the
+//    refinement's; an anytime planner's final solution gives one point per
+//    seed).
 // Writes DIR/compare.csv (planner, seed, samples, time_s, cost; cost empty
-// when unsolved; for Kino-RRT* `samples` is the iteration of the
-// improvement), DIR/compare.svg, and DIR/ratios.csv. Every solution passes
-// the independent CheckSolution (a failure exits 1).
+// when unsolved; for an anytime planner `samples` is the iteration of the
+// improvement: Kino-RRT*'s iteration, fmt_pff's FMT expansions), DIR/
+// compare.svg, and DIR/ratios.csv. Every solution passes the independent
+// CheckSolution (a failure exits 1).
 //
-// Curves: for an FMT* variant, one point per sample count: median time and
-// median cost over the seeds (unsolved = +inf; the median is shown when more
-// than half the seeds solved), band = inter-quartile range of the cost.
-// For Kino-RRT* and for the ratio table, a planner's cost AT TIME t for one
-// seed is the cost of the best solution available by t: FMT*: the run with
-// the largest sample count that finished by t; Kino-RRT*: its best solution
-// logged by t. The median over seeds of that is compared, at each FMT*PFF
-// point's median time, with FMT*PFF's median cost there (ratios.csv:
-// other / FMT*PFF; > 1 means FMT*PFF is cheaper).
+// A planner's cost AT TIME t for one seed is the cost of the best solution
+// available by t: fixed-n: the run with the largest sample count that
+// finished by t; anytime: its best solution logged by t (so an anytime
+// median curve never rises). Curves: fixed-n, one point per sample count at
+// the median time, median cost over the seeds (unsolved = +inf; a median
+// exists when more than half the seeds solved), band = inter-quartile range;
+// anytime, the median / quartiles of the cost at time t on a log grid.
+// Ratio table (ratios.csv and stdout): at the reference planner's points
+// (fmt_pff when it runs, else the first planner; anytime: 10 times on a log
+// grid from its median first solution to its last logged time; fixed-n: its
+// sample counts' median times), each planner's median cost at that time and
+// other / reference (> 1: the reference is cheaper); "—" where there is no
+// median solution. The claim line counts only rows where both exist.
 // Exit codes: 0 done, 2 bad input, 1 a solution failed the check.
 #include <algorithm>
 #include <cmath>
@@ -43,17 +60,22 @@
 #include "base/atomic_file.h"
 #include "collision/scenario.h"
 #include "planning/planner_registry.h"
+#include "planning/refine.h"
 #include "planning/solution_check.h"
 #include "tools/flag_check.h"
 #include "tools/plan_lib.h"
 #include "tools/svg.h"
 
 ABSL_FLAG(std::string, scenario, "", "scenario file");
-ABSL_FLAG(std::string, planners, absl::StrJoin(kinoplan::PlannerNames(), ","),
-          "comma-separated planners");
+ABSL_FLAG(std::string, planners, "",
+          "comma-separated planners (default: those applicable to the scenario)");
 ABSL_FLAG(int, seeds, 10, "seeds 1..K");
 ABSL_FLAG(std::string, samples_list, "250,500,1000,2000,4000", "FMT* sample counts");
-ABSL_FLAG(int, rrt_iterations, 4000, "Kino-RRT* iterations per seed");
+ABSL_FLAG(int, rrt_iterations, 0,
+          "Kino-RRT* iterations per seed (0: 4000 without --time_limit, 10^7 with it)");
+ABSL_FLAG(double, time_limit, 2.0,
+          "wall-clock budget [s] of every anytime planner per run (0 = none)");
+ABSL_FLAG(bool, refine, false, "also refine every solution (series <planner>+refine)");
 ABSL_FLAG(double, radius, 0.0, "connection radius for all planners (0 = the default rule)");
 ABSL_FLAG(std::string, model_dir, "", "learned steering models (systems that need them)");
 ABSL_FLAG(std::string, out, "", "output directory");
@@ -62,7 +84,7 @@ namespace kinoplan {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// The planner the others are compared with (ratios.csv): the paper's.
+// The planner the others are compared with (ratios.csv), when it runs.
 constexpr char kReference[] = "fmt_pff";
 
 int Bad(const std::string& m) {
@@ -110,12 +132,60 @@ double MedianAt(const std::vector<Run>& runs, bool anytime, int seeds, double t)
   return Quantile(v, 0.5);
 }
 
+// One curve of the comparison: a planner, or a planner's refined solutions.
+struct Series {
+  std::string name;
+  bool anytime = false;  // runs are anytime-log entries (cost at t = best logged by t)
+  std::vector<Run> runs;
+};
+
+// `s` left-aligned in `width` columns ("—" is one column of three bytes).
+std::string Pad(const std::string& s, int width) {
+  int columns = 0;
+  for (unsigned char ch : s) columns += (ch & 0xC0) != 0x80;
+  return s + std::string(std::max(0, width - columns), ' ');
+}
+
+// "—" for no median solution, else the value.
+std::string Cell(double v, const char* format = "%.5g") {
+  return std::isfinite(v) ? absl::StrFormat(format, v) : std::string("—");
+}
+
+// The points of one fixed-n series: (median time, median / quartile costs)
+// per sample count that has runs.
+void FixedCurve(const Series& s, CompareCurve* c) {
+  std::vector<int> counts;
+  for (const Run& r : s.runs) counts.push_back(r.samples);
+  std::sort(counts.begin(), counts.end());
+  counts.erase(std::unique(counts.begin(), counts.end()), counts.end());
+  for (int n : counts) {
+    std::vector<double> times, costs;
+    for (const Run& r : s.runs) {
+      if (r.samples != n) continue;
+      times.push_back(r.time_s);
+      costs.push_back(r.cost);
+    }
+    c->time_s.push_back(Quantile(times, 0.5));
+    c->median.push_back(Quantile(costs, 0.5));
+    c->q25.push_back(Quantile(costs, 0.25));
+    c->q75.push_back(Quantile(costs, 0.75));
+  }
+}
+
+// The log grid of an anytime series from its first to its last logged time.
+std::vector<double> LogGrid(double first, double last, int k) {
+  std::vector<double> t;
+  if (!(first > 0) || !std::isfinite(first) || !(last >= first)) return t;
+  for (int i = 0; i <= k; ++i) t.push_back(first * std::pow(last / first, k == 0 ? 0 : i / (1.0 * k)));
+  return t;
+}
+
 }  // namespace
 
 int CompareMain(int argc, char** argv) {
   absl::SetProgramUsageMessage(
       absl::StrCat("compare --scenario=FILE --planners=", absl::StrJoin(PlannerNames(), ","),
-                   " --seeds=K --out=DIR"));
+                   " --seeds=K --out=DIR [--time_limit=S] [--refine]"));
   CheckFlagsOrExit2(argc, argv);
   absl::ParseCommandLine(argc, argv);
   const std::string scenario_path = ResolveUserPath(absl::GetFlag(FLAGS_scenario));
@@ -124,8 +194,14 @@ int CompareMain(int argc, char** argv) {
   if (out.empty()) return Bad("--out is required");
   const int seeds = absl::GetFlag(FLAGS_seeds);
   if (seeds < 1) return Bad(absl::StrCat("--seeds: must be >= 1, got ", seeds));
-  const int rrt_iterations = absl::GetFlag(FLAGS_rrt_iterations);
-  if (rrt_iterations < 1) return Bad("--rrt_iterations: must be >= 1");
+  const double time_limit = absl::GetFlag(FLAGS_time_limit);
+  if (!(time_limit >= 0) || !std::isfinite(time_limit)) {
+    return Bad(absl::StrCat("--time_limit: must be finite and >= 0 (0 = none), got ", time_limit));
+  }
+  int rrt_iterations = absl::GetFlag(FLAGS_rrt_iterations);
+  if (rrt_iterations < 0) return Bad("--rrt_iterations: must be >= 0 (0 = the default)");
+  if (rrt_iterations == 0) rrt_iterations = time_limit > 0 ? 10000000 : 4000;
+  const bool refine = absl::GetFlag(FLAGS_refine);
   std::vector<int> sample_counts;
   for (absl::string_view s : absl::StrSplit(absl::GetFlag(FLAGS_samples_list), ',')) {
     int n;
@@ -135,7 +211,21 @@ int CompareMain(int argc, char** argv) {
     sample_counts.push_back(n);
   }
   std::sort(sample_counts.begin(), sample_counts.end());
-  std::vector<std::string> planners = absl::StrSplit(absl::GetFlag(FLAGS_planners), ',');
+  absl::StatusOr<Scenario> scenario = LoadScenario(scenario_path);
+  if (!scenario.ok()) return Bad(std::string(scenario.status().message()));
+  absl::StatusOr<std::unique_ptr<PlanningSetup>> setup =
+      MakeToolSetup(*scenario, absl::GetFlag(FLAGS_model_dir));
+  if (!setup.ok()) return Bad(std::string(setup.status().message()));
+  const PlanningProblem& problem = (*setup)->problem();
+  std::vector<std::string> planners;
+  if (absl::GetFlag(FLAGS_planners).empty()) {
+    PlannerConfig config;
+    config.radius = absl::GetFlag(FLAGS_radius);
+    planners = ApplicablePlanners(problem, config);
+    if (planners.empty()) return Bad("no planner applies to this scenario");
+  } else {
+    planners = absl::StrSplit(absl::GetFlag(FLAGS_planners), ',');
+  }
   for (const std::string& p : planners) {
     PlanRequest r;
     r.planner = p;
@@ -143,31 +233,34 @@ int CompareMain(int argc, char** argv) {
       return Bad(absl::StrCat("--planners: ", s.message()));
     }
   }
-  absl::StatusOr<Scenario> scenario = LoadScenario(scenario_path);
-  if (!scenario.ok()) return Bad(std::string(scenario.status().message()));
-  absl::StatusOr<std::unique_ptr<PlanningSetup>> setup =
-      MakeToolSetup(*scenario, absl::GetFlag(FLAGS_model_dir));
-  if (!setup.ok()) return Bad(std::string(setup.status().message()));
 
-  std::map<std::string, std::vector<Run>> runs;
+  std::vector<Series> series;
   std::string csv = "planner,seed,samples,time_s,cost\n";
+  const auto add_csv = [&csv](const std::string& name, int seed, int64_t n, double t,
+                              double cost) {
+    absl::StrAppendFormat(&csv, "%s,%d,%d,%.6f,%s\n", name, seed, n, t,
+                          std::isfinite(cost) ? absl::StrFormat("%.9g", cost) : "");
+  };
   for (const std::string& planner : planners) {
     const bool anytime = FindPlanner(planner)->anytime;
+    Series plain{planner, anytime, {}}, refined{planner + "+refine", false, {}};
     for (int seed = 1; seed <= seeds; ++seed) {
-      const std::vector<int> counts = anytime ? std::vector<int>{rrt_iterations} : sample_counts;
+      std::vector<int> counts = sample_counts;
+      if (anytime) counts = {planner == "kino_rrt_star" ? rrt_iterations : sample_counts.front()};
       for (int n : counts) {
         PlanRequest req;
         req.planner = planner;
         req.config.samples = n;
         req.config.seed = seed;
         req.config.radius = absl::GetFlag(FLAGS_radius);
+        if (anytime && time_limit > 0) req.time_limit_s = time_limit;
         absl::StatusOr<std::unique_ptr<Planner>> p = MakePlanner(req);
         if (!p.ok()) return Bad(std::string(p.status().message()));
-        const PlannerResult r = (*p)->Solve((*setup)->problem(), req.MakeTermination());
+        const PlannerResult r = (*p)->Solve(problem, req.MakeTermination());
         if (r.status == PlannerStatus::kInvalidInput) return Bad(r.message);
         if (r.solved()) {
           const absl::Status check =
-              CheckSolution((*setup)->problem(), (*setup)->exact_checker(), r.solution, r.cost);
+              CheckSolution(problem, (*setup)->exact_checker(), r.solution, r.cost);
           if (!check.ok()) {
             std::cerr << "BUG: " << planner << " seed " << seed << " n " << n << ": "
                       << check.message() << "\n";
@@ -176,110 +269,146 @@ int CompareMain(int argc, char** argv) {
         }
         if (anytime) {
           for (const AnytimeEntry& e : r.anytime) {
-            runs[planner].push_back({seed, static_cast<int>(e.iteration), e.time_s, e.cost});
-            absl::StrAppendFormat(&csv, "%s,%d,%d,%.6f,%.9g\n", planner, seed, e.iteration,
-                                  e.time_s, e.cost);
+            plain.runs.push_back({seed, static_cast<int>(e.iteration), e.time_s, e.cost});
+            add_csv(planner, seed, e.iteration, e.time_s, e.cost);
           }
-          if (r.anytime.empty()) {
-            absl::StrAppendFormat(&csv, "%s,%d,%d,%.6f,\n", planner, seed, n, r.stats.total_s);
-          }
+          if (r.anytime.empty()) add_csv(planner, seed, n, r.stats.total_s, kInf);
         } else {
-          runs[planner].push_back({seed, n, r.stats.total_s, r.solved() ? r.cost : kInf});
-          if (r.solved()) {
-            absl::StrAppendFormat(&csv, "%s,%d,%d,%.6f,%.9g\n", planner, seed, n,
-                                  r.stats.total_s, r.cost);
-          } else {
-            absl::StrAppendFormat(&csv, "%s,%d,%d,%.6f,\n", planner, seed, n, r.stats.total_s);
-          }
+          plain.runs.push_back({seed, n, r.stats.total_s, r.solved() ? r.cost : kInf});
+          add_csv(planner, seed, n, r.stats.total_s, r.solved() ? r.cost : kInf);
         }
         std::fprintf(stderr, "%s seed %d n %d: %s cost %.5g in %.4f s\n", planner.c_str(), seed,
                      n, PlannerStatusName(r.status), r.cost, r.stats.total_s);
+        if (refine) {
+          double cost = kInf, t = r.stats.total_s;
+          if (r.solved()) {
+            const int edges = static_cast<int>(r.tree.PathNodes(r.goal_node).size()) - 1;
+            absl::StatusOr<RefinedPlan> rp =
+                RefinePlan(problem, (*setup)->exact_checker(), r.solution, edges);
+            if (!rp.ok()) {
+              std::cerr << "BUG: " << planner << " seed " << seed << " n " << n
+                        << ": refinement refused a checked plan: " << rp.status().message()
+                        << "\n";
+              return 1;
+            }
+            cost = rp->cost_after;
+            t += rp->time_s;
+            std::fprintf(stderr, "  +refine: %s, cost %.5g in %.4f s\n", rp->status.c_str(), cost,
+                         rp->time_s);
+          }
+          refined.runs.push_back({seed, n, t, cost});
+          add_csv(refined.name, seed, n, t, cost);
+        }
       }
     }
+    series.push_back(std::move(plain));
+    if (refine) series.push_back(std::move(refined));
   }
 
   // Curves.
   std::vector<CompareCurve> curves;
-  std::map<std::string, std::vector<std::pair<double, double>>> fmt_points;  // (time, cost)
-  double t_lo = kInf, t_hi = 0;
-  for (const auto& [planner, rs] : runs) {
-    for (const Run& r : rs) {
-      t_lo = std::min(t_lo, r.time_s);
-      t_hi = std::max(t_hi, r.time_s);
-    }
-  }
-  for (const std::string& planner : planners) {
-    const std::vector<Run>& rs = runs[planner];
+  for (const Series& s : series) {
     CompareCurve c;
-    c.planner = planner;
-    if (FindPlanner(planner)->anytime) {
+    c.planner = s.name;
+    if (s.anytime) {
       double first = kInf, last = 0;
-      for (const Run& r : rs) {
+      for (const Run& r : s.runs) {
         first = std::min(first, r.time_s);
         last = std::max(last, r.time_s);
       }
-      if (!rs.empty()) {
-        for (int k = 0; k <= 60; ++k) {
-          const double t = first * std::pow(last / first, k / 60.0);
-          std::vector<double> v;
-          for (int s = 1; s <= seeds; ++s) v.push_back(CostAt(rs, true, s, t));
-          c.time_s.push_back(t);
-          c.median.push_back(Quantile(v, 0.5));
-          c.q25.push_back(Quantile(v, 0.25));
-          c.q75.push_back(Quantile(v, 0.75));
-        }
+      for (double t : LogGrid(first, last, 60)) {
+        std::vector<double> v;
+        for (int k = 1; k <= seeds; ++k) v.push_back(CostAt(s.runs, true, k, t));
+        c.time_s.push_back(t);
+        c.median.push_back(Quantile(v, 0.5));
+        c.q25.push_back(Quantile(v, 0.25));
+        c.q75.push_back(Quantile(v, 0.75));
       }
     } else {
-      for (int n : sample_counts) {
-        std::vector<double> times, costs;
-        for (const Run& r : rs) {
-          if (r.samples != n) continue;
-          times.push_back(r.time_s);
-          costs.push_back(r.cost);
-        }
-        c.time_s.push_back(Quantile(times, 0.5));
-        c.median.push_back(Quantile(costs, 0.5));
-        c.q25.push_back(Quantile(costs, 0.25));
-        c.q75.push_back(Quantile(costs, 0.75));
-        fmt_points[planner].push_back({c.time_s.back(), c.median.back()});
-      }
+      FixedCurve(s, &c);
     }
     curves.push_back(c);
   }
 
-  // Ratio table at FMT*PFF's points.
-  std::string ratios = absl::StrCat("samples,time_s,", kReference, "_median_cost");
-  for (const std::string& p : planners) {
-    if (p != kReference) {
-      absl::StrAppend(&ratios, ",", p, "_median_cost,", p, "_over_", kReference);
+  // Ratio table at the reference's points.
+  size_t ref = 0;
+  for (size_t i = 0; i < series.size(); ++i) {
+    if (series[i].name == kReference) ref = i;
+  }
+  const Series& reference = series[ref];
+  std::vector<double> points;
+  if (reference.anytime) {
+    std::vector<double> firsts;
+    double last = 0;
+    for (int k = 1; k <= seeds; ++k) {
+      double f = kInf;
+      for (const Run& r : reference.runs) {
+        if (r.seed == k && std::isfinite(r.cost)) f = std::min(f, r.time_s);
+      }
+      firsts.push_back(f);
     }
+    for (const Run& r : reference.runs) {
+      if (std::isfinite(r.cost)) last = std::max(last, r.time_s);
+    }
+    points = LogGrid(Quantile(firsts, 0.5), last, 9);
+  } else {
+    points = curves[ref].time_s;
+  }
+  std::string ratios = absl::StrCat("time_s,", reference.name, "_median_cost");
+  std::printf("%-10s %-14s", "time_s", reference.name.c_str());
+  for (size_t i = 0; i < series.size(); ++i) {
+    if (i == ref) continue;
+    absl::StrAppend(&ratios, ",", series[i].name, "_median_cost,", series[i].name, "_over_",
+                    reference.name);
+    std::printf(" %-20s %-7s", series[i].name.c_str(), "ratio");
   }
   ratios += "\n";
-  bool claim = true;
-  if (runs.count(kReference)) {
-    std::printf("%-8s %-10s %-12s", "samples", "time_s", kReference);
-    for (const std::string& p : planners) {
-      if (p != kReference) std::printf(" %-14s %-8s", p.c_str(), "ratio");
+  std::printf("\n");
+  int rows = 0, compared = 0, fails = 0;
+  double previous = kInf;
+  bool monotone = true;
+  for (double t : points) {
+    const double c = MedianAt(reference.runs, reference.anytime, seeds, t);
+    absl::StrAppendFormat(&ratios, "%.6f,%s", t, std::isfinite(c) ? absl::StrFormat("%.6g", c) : "");
+    std::printf("%-10.4f %s", t, Pad(Cell(c), 14).c_str());
+    if (std::isfinite(c)) {
+      ++rows;
+      if (c > 1.01 * previous) monotone = false;
+      previous = c;
     }
-    std::printf("\n");
-    for (size_t k = 0; k < sample_counts.size(); ++k) {
-      const auto [t, c] = fmt_points[kReference][k];
-      if (!std::isfinite(c)) continue;
-      absl::StrAppendFormat(&ratios, "%d,%.6f,%.6g", sample_counts[k], t, c);
-      std::printf("%-8d %-10.4f %-12.5g", sample_counts[k], t, c);
-      for (const std::string& p : planners) {
-        if (p == kReference) continue;
-        const double o = MedianAt(runs[p], FindPlanner(p)->anytime, seeds, t);
-        const double ratio = o / c;
-        if (!(ratio > 1)) claim = false;
-        absl::StrAppendFormat(&ratios, ",%.6g,%.4f", o, ratio);
-        std::printf(" %-14.5g %-8.3f", o, ratio);
+    for (size_t i = 0; i < series.size(); ++i) {
+      if (i == ref) continue;
+      const double o = MedianAt(series[i].runs, series[i].anytime, seeds, t);
+      const double ratio = o / c;
+      const bool both = std::isfinite(o) && std::isfinite(c);
+      if (both) {
+        ++compared;
+        if (!(ratio >= 1)) ++fails;
       }
-      ratios += "\n";
-      std::printf("\n");
+      absl::StrAppendFormat(&ratios, ",%s,%s", std::isfinite(o) ? absl::StrFormat("%.6g", o) : "",
+                            both ? absl::StrFormat("%.4f", ratio) : "");
+      std::printf(" %s %s", Pad(Cell(o), 20).c_str(),
+                  Pad(both ? Cell(ratio, "%.3f") : "—", 7).c_str());
     }
-    std::printf("claim (FMT*PFF median below every other planner's at every FMT*PFF point): %s\n",
-                claim ? "holds" : "FAILS");
+    ratios += "\n";
+    std::printf("\n");
+  }
+  if (rows == 0) {
+    std::printf("claim: no rows (%s has no median solution at any point)\n",
+                reference.name.c_str());
+  } else {
+    std::printf("%s median cost never rises by more than 1%% along its points: %s\n",
+                reference.name.c_str(), monotone ? "holds" : "FAILS");
+    if (compared == 0) {
+      std::printf("claim: no comparisons (no other series has a median solution at these "
+                  "points)\n");
+    } else {
+      std::printf(
+          "claim (%s median <= every other series' median at every %s point, %d comparisons): "
+          "%s%s\n",
+          reference.name.c_str(), reference.name.c_str(), compared, fails == 0 ? "holds" : "FAILS",
+          fails == 0 ? "" : absl::StrFormat(" (%d of them)", fails).c_str());
+    }
   }
 
   std::error_code ec;

@@ -81,10 +81,14 @@ expect_rc 2 "$PLAN" --scenario="$T/broken.json" --planner=fmt --out="$T/x"
 expect_rc 2 "$PLAN" --planner=fmt --out="$T/x"
 
 # compare: a tiny sweep writes its three files; bad planners exit 2.
-expect_rc 0 "$COMPARE" --scenario="$FOREST" --planners=fmt_pff,fmt,kino_rrt_star --seeds=2 \
-  --samples_list=200,400 --rrt_iterations=300 --out="$T/cmp"
+expect_rc 0 "$COMPARE" --scenario="$FOREST" --planners=fmt_pff,fmt_pff_paper,fmt,kino_rrt_star \
+  --seeds=2 --samples_list=200,400 --time_limit=0.3 --out="$T/cmp"
+cp "$T/stdout" "$T/cmp.txt"
 head -1 "$T/cmp/compare.csv" | grep -q "planner,seed,samples,time_s,cost" || fail "csv header"
-grep -q "^fmt_pff,2,400," "$T/cmp/compare.csv" || fail "csv rows"
+grep -q "^fmt_pff_paper,2,400," "$T/cmp/compare.csv" || fail "csv rows (fixed n)"
+grep -q "^fmt_pff,2," "$T/cmp/compare.csv" || fail "csv rows (anytime)"
+grep -q "claim" "$T/cmp.txt" || fail "claim line"
+! grep -q "inf" "$T/cmp.txt" || fail "a table prints inf"
 grep -q "<polygon" "$T/cmp/compare.svg" || fail "compare.svg band"
 grep -q "planning time" "$T/cmp/compare.svg" || fail "compare.svg axis label"
 expect_rc 2 "$COMPARE" --scenario="$FOREST" --planners=fmt_pff,astar --seeds=2 --out="$T/cmp2"
