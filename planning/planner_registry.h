@@ -46,9 +46,10 @@ struct PlannerConfig {
 struct PlannerEntry {
   const char* name;         // Planner::name() of what `make` returns
   const char* description;  // one line, for help texts
-  // Anytime: `samples` are iterations and every improvement is logged
-  // (PlannerResult::anytime), so one long run gives the cost-vs-time curve;
-  // otherwise one run per sample count does.
+  // Anytime: every improvement is logged (PlannerResult::anytime), so one
+  // run under a time limit gives the cost-vs-time curve (Kino-RRT*:
+  // `samples` are iterations; fmt_pff: the first batch, doubling while time
+  // remains); otherwise one run per sample count does.
   bool anytime;
   // The planner's options from the config, validated by them.
   absl::StatusOr<std::unique_ptr<Planner>> (*make)(const PlannerConfig& config);
@@ -57,12 +58,12 @@ struct PlannerEntry {
 // Every planner, in registry order (the order of help texts and lists).
 const std::vector<PlannerEntry>& PlannerEntries();
 std::vector<std::string> PlannerNames();
-// "fmt_pff, fmt or kino_rrt_star": the names as a sentence, for messages.
+// "fmt_pff, fmt_pff_paper, fmt or kino_rrt_star": the names as a sentence.
 std::string PlannerNameList();
 // nullptr for an unknown name.
 const PlannerEntry* FindPlanner(absl::string_view name);
 // OK for a known name, else InvalidArgument
-// `unknown planner "X" (fmt_pff, fmt or kino_rrt_star)`.
+// `unknown planner "X" (fmt_pff, fmt_pff_paper, fmt or kino_rrt_star)`.
 absl::Status CheckPlannerName(absl::string_view name);
 
 // CheckPlannerName's InvalidArgument for an unknown name; the options'

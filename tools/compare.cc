@@ -34,7 +34,8 @@
 // anytime, the median / quartiles of the cost at time t on a log grid.
 // Ratio table (ratios.csv and stdout): at the reference planner's points
 // (fmt_pff when it runs, else the first planner; anytime: 10 times on a log
-// grid from its median first solution to its last logged time; fixed-n: its
+// grid from the time more than half the seeds have a solution to its last
+// logged time; fixed-n: its
 // sample counts' median times), each planner's median cost at that time and
 // other / reference (> 1: the reference is cheaper); "—" where there is no
 // median solution. The claim line counts only rows where both exist.
@@ -350,7 +351,10 @@ int CompareMain(int argc, char** argv) {
     for (const Run& r : reference.runs) {
       if (std::isfinite(r.cost)) last = std::max(last, r.time_s);
     }
-    points = LogGrid(Quantile(firsts, 0.5), last, 9);
+    // From the first time more than half the seeds have a solution (the
+    // median exists from there on).
+    std::sort(firsts.begin(), firsts.end());
+    points = LogGrid(firsts[firsts.size() / 2], last, 9);
   } else {
     points = curves[ref].time_s;
   }
