@@ -173,11 +173,12 @@ void FixedCurve(const Series& s, CompareCurve* c) {
   }
 }
 
-// The log grid of an anytime series from its first to its last logged time.
+// The log grid of k + 1 times from `first` to `last` (one time when they are equal).
 std::vector<double> LogGrid(double first, double last, int k) {
   std::vector<double> t;
   if (!(first > 0) || !std::isfinite(first) || !(last >= first)) return t;
-  for (int i = 0; i <= k; ++i) t.push_back(first * std::pow(last / first, k == 0 ? 0 : i / (1.0 * k)));
+  if (last == first) return {first};  // one logged time: one point
+  for (int i = 0; i <= k; ++i) t.push_back(first * std::pow(last / first, i / (1.0 * k)));
   return t;
 }
 
