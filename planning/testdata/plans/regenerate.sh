@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Regenerates the stored plans from the worktree root, after
-# `bazel build //tools:plan`: the 1000-sample, seed-1 FMT*PFF plan of each
+# `bazel build //tools:plan`: the 1000-sample, seed-1 FMT*PFF plan (fmt_pff_paper,
+# the planner these files were made with, then named fmt_pff) of each
 # shipped scenario, its result.json reduced to the solution and its cost.
 set -euo pipefail
 for name in di_walls di_forest car_forest car_walls; do
-  bazel-bin/tools/plan --scenario="data/scenarios/${name}.json" --planner=fmt_pff \
+  bazel-bin/tools/plan --scenario="data/scenarios/${name}.json" --planner=fmt_pff_paper \
       --samples=1000 --seed=1 --out="/tmp/plan_${name}" >/dev/null
   python3 - "$name" <<'PY'
 import json, sys
