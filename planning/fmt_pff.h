@@ -42,19 +42,23 @@
 //   PFF goal edges from every node, A* with the obstacle-free cost-to-go
 //   (exact_rewire.h). Why: Algorithm 1 never rewires, and a PFF state's
 //   velocity is only good for its own edge; TPBVP edges spanning several FMT
-//   edges rebuild the speed. Never worse than T_b's solution. Measured (lab,
-//   held out, seeds 1-10, n = 1000, with deviation 1): di_forest 18.07 ->
-//   13.78, di_walls 30.43 -> 24.93; 20 held-out random worlds geo-mean
-//   14.27 -> 11.35. Cost: about 2x the time on open worlds, 10x on di_walls
-//   (the heuristic is weak behind walls).
+//   edges rebuild the speed. Never worse than T_b's solution. Measured
+//   (this planner, deviations 1 + 2, one batch of n = 1000, seeds 1-10,
+//   medians; docs/results/issue9/fmt_pff_fixed_n.txt): di_forest 18.07 ->
+//   13.79, di_walls 30.43 -> 25.03 (fmt_pff_paper -> fmt_pff); the lab's 20
+//   held-out random worlds: geo-mean 14.27 -> 11.35. Deviation 1 alone on
+//   di_walls: ~30 for every radius (lab), so the rewire is what fixes it.
+//   Cost: about 2x the time on open worlds, up to 10x on di_walls (the
+//   obstacle-free heuristic is weak behind walls).
 // Deviation from Algorithm 1 (3), anytime batches (only with a time limit):
 //   doubling batches from one sample stream, the best kept, until the time
 //   limit (checked inside the FMT loop and the rewire pass: a batch cut
 //   short keeps the best so far, kSolved if any). Without a time limit one
 //   batch of fmt.num_samples (a fixed-n run). Why: a planner that gets
 //   better with its budget; the batches are monotone by construction and,
-//   measured, each doubling lowers the median cost (lab: di_forest 16.01 /
-//   14.18 / 13.78 / 13.43 at 250..2000). Not reused across batches: the
+//   measured, each doubling lowers the median cost (fixed n, seeds 1-10:
+//   di_forest 16.01 / 14.29 / 13.79 / 13.44, di_walls 26.80 / 25.58 /
+//   25.03 / 24.82 at n = 250 / 500 / 1000 / 2000; docs/results/README.md). Not reused across batches: the
 //   tree and neighbour lists (r changes with n; FMT's order is no prefix);
 //   reusing earlier trees' states in the rewire graph was measured (di_walls
 //   24.99 -> 24.94 at 1.3-2.6x the rewire time) and not adopted.
