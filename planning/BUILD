@@ -338,6 +338,7 @@ cc_binary(
     srcs = ["planner_benchmark.cc"],
     data = ["//data:scenarios"],
     deps = [
+        ":fmt_pff",
         ":fmt_star",
         ":kino_rrt_star",
         ":setup",

@@ -1,5 +1,5 @@
-// FMT*PFF, kinodynamic FMT* and Kino-RRT* on di_forest at fixed sample
-// counts: wall time per Solve and the share of it in SegCost, steering,
+// kinoplan's FMT*PFF (fmt_pff, one batch), the paper's (fmt_pff_paper),
+// kinodynamic FMT* and Kino-RRT* on di_forest at fixed sample counts: wall time per Solve and the share of it in SegCost, steering,
 // neighbour search and edge (collision) checks.
 //
 //   bazel run --config=bench //planning:planner_benchmark
@@ -7,6 +7,7 @@
 #include <string>
 
 #include "benchmark/benchmark.h"
+#include "planning/fmt_pff.h"
 #include "planning/fmt_star.h"
 #include "planning/kino_rrt_star.h"
 #include "planning/setup.h"
@@ -58,6 +59,13 @@ void Run(benchmark::State& state, Planner& planner) {
 }
 
 void BM_FmtPff(benchmark::State& state) {
+  FmtPffOptions o;
+  o.fmt.num_samples = static_cast<int>(state.range(0));
+  FmtPff planner(o);
+  Run(state, planner);
+}
+
+void BM_FmtPffPaper(benchmark::State& state) {
   FmtStarOptions o = FmtStarOptions::Pff();
   o.num_samples = static_cast<int>(state.range(0));
   FmtStar planner(o);
@@ -79,6 +87,7 @@ void BM_KinoRrtStar(benchmark::State& state) {
 }
 
 BENCHMARK(BM_FmtPff)->Arg(500)->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FmtPffPaper)->Arg(500)->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fmt)->Arg(500)->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_KinoRrtStar)->Arg(500)->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond);
 

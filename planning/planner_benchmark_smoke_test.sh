@@ -3,6 +3,6 @@
 set -euo pipefail
 out="$("$1" --benchmark_min_time=0.0001 --benchmark_filter='/500$' 2>&1)"
 echo "$out"
-for b in BM_FmtPff/500 BM_Fmt/500 BM_KinoRrtStar/500; do
+for b in BM_FmtPff/500 BM_FmtPffPaper/500 BM_Fmt/500 BM_KinoRrtStar/500; do
   grep -q "$b" <<<"$out" || { echo "missing $b" >&2; exit 1; }
 done
