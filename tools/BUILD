@@ -1,13 +1,65 @@
 # tools/: the command lines. The only package that reads flags or prints for
 # people. Each tool owns one section below; keep edits inside your section.
+load("//tools:tool.bzl", "kinoplan_tool")
+
 package(default_visibility = ["//visibility:public"])
 
-exports_files(["dev.sh"])
+exports_files([
+    "cli_test.sh",
+    "dev.sh",
+])
+
+# --- the command-line convention of every tool (tools/cli.h), and its
+# enforcement: every binary below is a kinoplan_tool (tools/tool.bzl), which
+# adds <name>_cli_test; tool_macro_check refuses a direct cc_binary here.
+cc_library(
+    name = "cli",
+    srcs = ["cli.cc"],
+    hdrs = ["cli.h"],
+    deps = [
+        "//third_party:absl_flags",
+        "//third_party:absl_strings",
+    ],
+)
+
+# Deprecated header (tools/compare.cc until it calls InitTool).
+cc_library(
+    name = "flag_check",
+    hdrs = ["flag_check.h"],
+    deps = [":cli"],
+)
+
+sh_test(
+    name = "tool_macro_check",
+    size = "small",
+    srcs = ["tool_macro_check.sh"],
+    args = [
+        "$(rootpath :BUILD)",
+        "$(rootpath :tool.bzl)",
+    ],
+    data = [
+        ":BUILD",
+        ":tool.bzl",
+    ],
+)
 
 # --- steer (disteer): optimal DI steering between two states, one JSON line.
-cc_binary(
+kinoplan_tool(
     name = "steer",
     srcs = ["steer.cc"],
+    example_args = [
+        "--system=double_integrator_2d",
+        "--mode=full",
+        "--from=0,0,0,0",
+        "--to=1,1,0,0",
+    ],
+    numeric_flag = "time_weight",
+    required = [
+        "system",
+        "mode",
+        "from",
+        "to",
+    ],
     deps = [
         "//dynamics:double_integrator",
         "//dynamics:running_cost",
@@ -29,9 +81,14 @@ sh_test(
 )
 
 # --- train, eval_controller (learning): the car's learned PFF models.
-cc_binary(
+kinoplan_tool(
     name = "train",
     srcs = ["train.cc"],
+    numeric_flag = "epochs",
+    required = [
+        "dataset",
+        "out",
+    ],
     deps = [
         "//learning:car_model",
         "//learning:dataset",
@@ -44,9 +101,11 @@ cc_binary(
     ],
 )
 
-cc_binary(
+kinoplan_tool(
     name = "eval_controller",
     srcs = ["eval_controller.cc"],
+    numeric_flag = "count",
+    required = ["model_dir"],
     deps = [
         "//dynamics:kinematic_car",
         "//dynamics:running_cost",
@@ -60,9 +119,12 @@ cc_binary(
 )
 
 # --- gen_dataset, merge_dataset (ipopt): the car's optimal-trajectory data set.
-cc_binary(
+kinoplan_tool(
     name = "gen_dataset",
     srcs = ["gen_dataset.cc"],
+    example_args = [],
+    numeric_flag = "count",
+    required = ["out"],
     deps = [
         "//dynamics:kinematic_car",
         "//dynamics:running_cost",
@@ -76,9 +138,12 @@ cc_binary(
     ],
 )
 
-cc_binary(
+kinoplan_tool(
     name = "merge_dataset",
     srcs = ["merge_dataset.cc"],
+    example_args = ["--out=x"],
+    numeric_flag = "",  # it has none: --out and the shard files
+    required = ["out"],
     deps = [
         "//learning:dataset",
         "//third_party:absl_flags",
@@ -130,13 +195,6 @@ cc_library(
 )
 
 cc_library(
-    name = "flag_check",
-    srcs = ["flag_check.cc"],
-    hdrs = ["flag_check.h"],
-    deps = ["//third_party:absl_flags"],
-)
-
-cc_library(
     name = "plan_lib",
     srcs = ["plan_lib.cc"],
     hdrs = ["plan_lib.h"],
@@ -159,7 +217,7 @@ cc_library(
     srcs = ["plan_main.cc"],
     hdrs = ["plan_main.h"],
     deps = [
-        ":flag_check",
+        ":cli",
         ":plan_lib",
         ":svg",
         "//base:atomic_file",
@@ -171,20 +229,41 @@ cc_library(
     ],
 )
 
-[cc_binary(
+kinoplan_tool(
+    name = "plan",
+    srcs = ["plan.cc"],
+    numeric_flag = "samples",
+    required = [
+        "scenario",
+        "planner",
+        "out",
+    ],
+    deps = [":plan_main"],
+)
+
+[kinoplan_tool(
     name = name,
     srcs = [name + ".cc"],
+    numeric_flag = "samples",
+    required = [
+        "scenario",
+        "out",
+    ],
     deps = [":plan_main"],
 ) for name in [
-    "plan",
     "fmt_pff",
     "fmt_star",
     "kino_rrt_star",
 ]]
 
-cc_binary(
+kinoplan_tool(
     name = "compare",
     srcs = ["compare.cc"],
+    numeric_flag = "seeds",
+    required = [
+        "scenario",
+        "out",
+    ],
     deps = [
         ":flag_check",
         ":plan_lib",
@@ -226,11 +305,13 @@ sh_test(
 
 # --- random_envs (randenv): one planner on many seeded random environments;
 # envs.csv, summary.json, scenarios/, random_envs.svg, one JSON line.
-cc_binary(
+kinoplan_tool(
     name = "random_envs",
     srcs = ["random_envs.cc"],
+    numeric_flag = "count",
+    required = ["out"],
     deps = [
-        ":flag_check",
+        ":cli",
         ":plan_lib",
         ":svg",
         "//base:atomic_file",

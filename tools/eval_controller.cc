@@ -1,6 +1,6 @@
 // eval_controller: how well the learned car controller steers to a position.
 //
-//   bazel run -c opt //tools:eval_controller -- --model=models/car --count=1000 --seed=7
+//   bazel run -c opt //tools:eval_controller -- --model_dir=models/car --count=1000 --seed=7
 //
 // Draws --count initial states uniformly from the training ranges (the
 // model's metadata: x, y, theta, v), steers each to the origin with the
@@ -10,10 +10,11 @@
 // and 95th-percentile final error. On the first --cost_count of them it also
 // solves the PFF problem with Ipopt (steering/ipopt_collocation.h) and
 // reports the ratio of the rollout's true cost to Ipopt's optimal cost, and
-// of the cost-to-go network's prediction to Ipopt's cost. The last line is
-// one JSON object.
+// of the cost-to-go network's prediction to Ipopt's cost: lines for people
+// on stderr, one JSON object on stdout.
 //
 // Exit codes: 0 success; 2 bad input (flags, missing or bad model files).
+// --model (the old name of --model_dir) is refused with a hint.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -24,8 +25,6 @@
 #include <vector>
 
 #include "absl/flags/flag.h"
-#include "absl/flags/parse.h"
-#include "absl/flags/usage.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "dynamics/kinematic_car.h"
@@ -34,8 +33,9 @@
 #include "nlohmann/json.hpp"
 #include "steering/ipopt_collocation.h"
 #include "steering/learned_pff_steering.h"
+#include "tools/cli.h"
 
-ABSL_FLAG(std::string, model, "", "model directory (controller.kpnn, cost_to_go.kpnn)");
+ABSL_FLAG(std::string, model_dir, "", "model directory (controller.kpnn, cost_to_go.kpnn); was --model");
 ABSL_FLAG(int, count, 1000, "initial states to roll out");
 ABSL_FLAG(uint64_t, seed, 1, "seed of the initial states");
 ABSL_FLAG(int, cost_count, 100, "of them, how many to compare with Ipopt's optimal cost");
@@ -79,15 +79,15 @@ Eigen::VectorXd MetaVector(const nlohmann::json& meta, const char* key,
 }
 
 int Run() {
-  const std::string dir = Resolve(absl::GetFlag(FLAGS_model));
+  const std::string dir = Resolve(absl::GetFlag(FLAGS_model_dir));
   const int count = absl::GetFlag(FLAGS_count);
   const int cost_count = std::min(count, absl::GetFlag(FLAGS_cost_count));
   const double tolerance = absl::GetFlag(FLAGS_tolerance);
-  if (dir.empty() || count < 1 || cost_count < 0 || !(tolerance > 0)) {
-    std::cerr << "eval_controller: need --model=DIR, --count >= 1, --cost_count >= 0, "
-                 "--tolerance > 0\n";
-    return kBadInput;
+  if (count < 1) return BadInput(absl::StrCat("--count: must be >= 1, got ", count));
+  if (cost_count < 0) {
+    return BadInput(absl::StrCat("--cost_count: must be >= 0, got ", cost_count));
   }
+  if (!(tolerance > 0)) return BadInput(absl::StrCat("--tolerance: must be > 0, got ", tolerance));
   absl::StatusOr<CarPffModels> models = LoadCarPffModels(dir);
   if (!models.ok()) {
     std::cerr << "eval_controller: " << models.status().message() << "\n";
@@ -168,21 +168,21 @@ int Run() {
   const double ipopt_s = std::chrono::duration<double>(Clock::now() - t1).count();
 
   const double fraction = static_cast<double>(within) / count;
-  std::cout << absl::StrFormat("eval_controller: %d rollouts in %.2f s (%.2f ms each), "
+  std::cerr << absl::StrFormat("eval_controller: %d rollouts in %.2f s (%.2f ms each), "
                                "median duration %.2f s\n",
                                count, rollout_s, 1e3 * rollout_s / count,
                                Quantile(durations, 0.5));
-  std::cout << absl::StrFormat("within %.2f of the goal: %.2f%% (%d/%d)\n", tolerance,
+  std::cerr << absl::StrFormat("within %.2f of the goal: %.2f%% (%d/%d)\n", tolerance,
                                100 * fraction, within, count);
-  std::cout << absl::StrFormat("final error: median %.4f, p95 %.4f, max %.4f\n",
+  std::cerr << absl::StrFormat("final error: median %.4f, p95 %.4f, max %.4f\n",
                                Quantile(errors, 0.5), Quantile(errors, 0.95),
                                Quantile(errors, 1.0));
-  std::cout << absl::StrFormat(
+  std::cerr << absl::StrFormat(
       "rollout cost / Ipopt optimal cost (%zu states, %d Ipopt failures, %.1f s): median "
       "%.4f, p5 %.4f, p95 %.4f\n",
       cost_ratio.size(), ipopt_failures, ipopt_s, Quantile(cost_ratio, 0.5),
       Quantile(cost_ratio, 0.05), Quantile(cost_ratio, 0.95));
-  std::cout << absl::StrFormat(
+  std::cerr << absl::StrFormat(
       "cost-to-go prediction / Ipopt optimal cost: median %.4f, p5 %.4f, p95 %.4f\n",
       Quantile(ctg_ratio, 0.5), Quantile(ctg_ratio, 0.05), Quantile(ctg_ratio, 0.95));
   nlohmann::json j;
@@ -206,11 +206,10 @@ int Run() {
 }  // namespace kinoplan
 
 int main(int argc, char** argv) {
-  absl::SetProgramUsageMessage("eval_controller --model=DIR [--count=N --seed=S]");
-  std::vector<char*> rest = absl::ParseCommandLine(argc, argv);
-  if (rest.size() > 1) {
-    std::cerr << "eval_controller: unexpected positional argument '" << rest[1] << "'\n";
-    return kinoplan::kBadInput;
-  }
+  kinoplan::ToolSpec spec;
+  spec.usage = "eval_controller --model_dir=DIR [--count=N] [--seed=S] [--cost_count=M]";
+  spec.required = {"model_dir"};
+  spec.renamed = {{"model", "model_dir"}};
+  kinoplan::InitTool(argc, argv, spec);
   return kinoplan::Run();
 }

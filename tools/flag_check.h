@@ -1,17 +1,21 @@
-// Exit code 2 for bad flags (absl::ParseCommandLine exits 1).
+// Deprecated: tools/cli.h's InitTool is the convention. Kept for
+// tools/compare.cc until it calls InitTool; same checks (and --help /
+// --version exit 0), via the one implementation in tools/cli.cc.
 //
-//   int main(int argc, char** argv) {
-//     kinoplan::CheckFlagsOrExit2(argc, argv);   // before ParseCommandLine
-//     absl::ParseCommandLine(argc, argv);
-//
-// Exits 2 with a message when argv has a flag that is not defined, a
-// non-boolean flag without a value, or a value that does not parse.
+//   kinoplan::CheckFlagsOrExit2(argc, argv);   // before ParseCommandLine
+//   absl::ParseCommandLine(argc, argv);
 #ifndef KINOPLAN_TOOLS_FLAG_CHECK_H_
 #define KINOPLAN_TOOLS_FLAG_CHECK_H_
 
+#include "tools/cli.h"
+
 namespace kinoplan {
 
-void CheckFlagsOrExit2(int argc, char** argv);
+inline void CheckFlagsOrExit2(int argc, char** argv) {
+  ToolSpec spec;
+  spec.max_positional = -1;
+  HandleHelpAndCheckFlags(argc, argv, spec);
+}
 
 }  // namespace kinoplan
 

@@ -2,7 +2,7 @@
 // Ipopt collocation, written as a kinoplan dataset (learning/dataset.h).
 //
 //   bazel run -c opt //tools:gen_dataset -- --system=kinematic_car --count=10400 --seed=1
-//       --out=/work/artifacts/car_pff_10400.kpds
+//       --out=car_pff_10400.kpds     (relative paths: to the directory bazel run ran in)
 //   ... --resume                 continue an interrupted run (FILE.partial)
 //   ... --shard=2/8              only shard 2 of 8 (merge with //tools:merge_dataset)
 //   ... --explain=17             solve trajectory 17 alone, print every attempt
@@ -49,8 +49,6 @@
 #include <nlohmann/json.hpp>
 
 #include "absl/flags/flag.h"
-#include "absl/flags/parse.h"
-#include "absl/flags/usage.h"
 #include "absl/strings/ascii.h"
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
@@ -60,6 +58,7 @@
 #include "dynamics/running_cost.h"
 #include "learning/dataset.h"
 #include "steering/ipopt_collocation.h"
+#include "tools/cli.h"
 
 ABSL_FLAG(std::string, system, "kinematic_car", "System: only kinematic_car");
 ABSL_FLAG(int64_t, count, 10400, "Trajectories in the whole set (attempted)");
@@ -90,8 +89,7 @@ namespace {
 constexpr int kExitIo = 1, kExitUsage = 2, kExitNothingSolved = 3;
 
 [[noreturn]] void Usage(const std::string& message) {
-  std::cerr << "gen_dataset: " << message << "\n";
-  std::exit(kExitUsage);
+  std::exit(BadInput(message));
 }
 
 std::string ResolvePath(const std::string& path) {
@@ -571,14 +569,12 @@ int Run() {
 }  // namespace kinoplan
 
 int main(int argc, char** argv) {
-  absl::SetProgramUsageMessage(
-      "gen_dataset --system=kinematic_car --count=N --seed=S --out=FILE [--resume] "
-      "[--shard=i/n] [--workers=W]");
-  std::vector<char*> rest = absl::ParseCommandLine(argc, argv);
-  if (rest.size() > 1) {
-    std::cerr << "gen_dataset: unexpected argument '" << rest[1] << "'\n";
-    return 2;
-  }
+  kinoplan::ToolSpec spec;
+  spec.usage =
+      "gen_dataset --out=FILE [--system=kinematic_car] [--count=N] [--seed=S] [--resume] "
+      "[--shard=i/n] [--workers=W] | --explain=I";
+  // --out is checked by Run(): --explain writes no file and needs none.
+  kinoplan::InitTool(argc, argv, spec);
   // Ipopt and MUMPS allocate and free large blocks every solve; without
   // this, glibc trims and re-grows the heap each time (~25% of the solve
   // time on this machine, measured with //steering:ipopt_benchmark).

@@ -15,9 +15,8 @@
 #include <nlohmann/json.hpp>
 
 #include "absl/flags/flag.h"
-#include "absl/flags/parse.h"
-#include "absl/flags/usage.h"
 #include "learning/dataset.h"
+#include "tools/cli.h"
 
 ABSL_FLAG(std::string, out, "", "Merged output file");
 
@@ -33,15 +32,15 @@ std::string ResolvePath(const std::string& path) {
 
 int main(int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
-  absl::SetProgramUsageMessage("merge_dataset --out=FILE SHARD...");
-  std::vector<char*> args = absl::ParseCommandLine(argc, argv);
+  kinoplan::ToolSpec spec;
+  spec.usage = "merge_dataset --out=FILE SHARD...";
+  spec.required = {"out"};
+  spec.max_positional = -1;
+  const std::vector<std::string> args = kinoplan::InitTool(argc, argv, spec);
   const std::string out = ResolvePath(absl::GetFlag(FLAGS_out));
-  if (out.empty() || args.size() < 2) {
-    std::cerr << "merge_dataset: need --out=FILE and at least one shard\n";
-    return 2;
-  }
+  if (args.empty()) return kinoplan::BadInput("no shards given (merge_dataset --out=FILE SHARD...)");
   std::vector<kinoplan::Dataset> shards;
-  for (size_t i = 1; i < args.size(); ++i) {
+  for (size_t i = 0; i < args.size(); ++i) {
     absl::StatusOr<kinoplan::Dataset> d = kinoplan::ReadDataset(ResolvePath(args[i]));
     if (!d.ok()) {
       std::cerr << "merge_dataset: " << d.status().message() << "\n";

@@ -53,4 +53,21 @@ set -e
 grep -q "none/controller.kpnn" "$T/err1" || { cat "$T/err1"; fail "message does not name the file"; }
 [[ $rc2 == 2 ]] || fail "untrained cost: rc $rc2"
 grep -q "trained for time_weight 1" "$T/err2" || { cat "$T/err2"; fail "message does not say why"; }
+# Caps are announced: --radius beyond the learned steering's training range
+# is clamped to problem.max_radius, on stderr and in result.json.
+"$PLAN" --scenario="$FOREST" --planner=fmt_pff --samples=200 --radius=10 --refine=false \
+  --out="$T/cap" >"$T/cap.out" 2>"$T/cap.err" || [[ $? == 3 ]]
+grep -q "radius capped: --radius=10 -> " "$T/cap.err" || { cat "$T/cap.err"; exit 1; }
+[[ ! -s "$T/cap.out" ]] || { echo "plan printed on stdout"; exit 1; }
+python3 - "$T/cap/result.json" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1]))
+c = j["radius_capped"]
+assert c["requested"] == 10 and c["used"] == j["radius"] < 10, c
+assert "training range" in c["by"], c
+PY
+"$PLAN" --scenario="$FOREST" --planner=fmt_pff --samples=200 --radius=1.5 --refine=false \
+  --out="$T/nocap" >/dev/null 2>"$T/nocap.err" || [[ $? == 3 ]]
+grep -q "radius capped" "$T/nocap.err" && { echo "a cap announced below the range"; exit 1; }
+grep -q radius_capped "$T/nocap/result.json" && { echo "radius_capped below the range"; exit 1; }
 echo PASS

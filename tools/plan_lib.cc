@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 #include "planning/planner.h"
 #include "learning/car_model.h"
@@ -11,6 +12,15 @@ namespace kinoplan {
 
 absl::Status PlanRequest::Validate() const {
   if (absl::Status s = CheckPlannerName(planner); !s.ok()) {
+    // The binary //tools:fmt_star runs the planner "fmt": a hint for the
+    // binary's name (and any NAME_star whose NAME is a planner).
+    const std::string stem =
+        absl::EndsWith(planner, "_star") ? planner.substr(0, planner.size() - 5) : "";
+    if (!stem.empty() && CheckPlannerName(stem).ok()) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("--planner: unknown planner '", planner, "'; did you mean --planner=",
+                       stem, "? (the binary //tools:", planner, " runs the planner ", stem, ")"));
+    }
     return absl::InvalidArgumentError(absl::StrCat("--planner: ", s.message()));
   }
   const PlannerConfig& c = config;
@@ -159,6 +169,19 @@ std::string ResolveUserPath(const std::string& path) {
   const char* wd = std::getenv("BUILD_WORKING_DIRECTORY");
   if (wd == nullptr || *wd == '\0') return path;
   return absl::StrCat(wd, "/", path);
+}
+
+std::optional<nlohmann::json> RadiusCap(const PlannerConfig& config, double problem_max_radius,
+                                        double used) {
+  const bool by_problem = used == problem_max_radius;
+  const bool by_flag = used == config.max_radius;
+  if (!by_problem && !by_flag) return std::nullopt;
+  if (config.radius > 0 && !(config.radius > used)) return std::nullopt;
+  nlohmann::json j;
+  j["requested"] = config.radius > 0 ? nlohmann::json(config.radius) : nlohmann::json();
+  j["used"] = used;
+  j["by"] = by_problem ? "learned steering's training range (problem.max_radius)" : "--max_radius";
+  return j;
 }
 
 }  // namespace kinoplan

@@ -101,6 +101,14 @@ inline constexpr const char* kRefinementTimingKey = "time_s";
 // (bazel run runs tools inside the runfiles tree).
 std::string ResolveUserPath(const std::string& path);
 
+// When the radius a planner used (`used`, PlannerResult::radius) is a cap
+// and not what was asked: config.radius > used, or config.radius = 0 (the
+// FMT* rule) and used equals a cap. Returns {"requested": config.radius or
+// null for the rule, "used", "by": "learned steering's training range
+// (problem.max_radius)" or "--max_radius"}; nullopt when nothing was capped.
+std::optional<nlohmann::json> RadiusCap(const PlannerConfig& config, double problem_max_radius,
+                                        double used);
+
 }  // namespace kinoplan
 
 #endif  // KINOPLAN_TOOLS_PLAN_LIB_H_

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "absl/flags/flag.h"
@@ -18,7 +19,7 @@
 #include "collision/scenario.h"
 #include "planning/planner_registry.h"
 #include "planning/solution_check.h"
-#include "tools/flag_check.h"
+#include "tools/cli.h"
 #include "tools/plan_lib.h"
 #include "tools/svg.h"
 
@@ -44,20 +45,23 @@ ABSL_FLAG(bool, refine, true,
 namespace kinoplan {
 namespace {
 
-int Bad(const std::string& message) {
-  std::cerr << "error: " << message << "\n";
-  return 2;
-}
+int Bad(const std::string& message) { return BadInput(message); }
 
 }  // namespace
 
 int PlanMain(int argc, char** argv, const std::string& fixed_planner) {
-  absl::SetProgramUsageMessage(
-      absl::StrCat("plan --scenario=FILE --planner=", absl::StrJoin(PlannerNames(), "|"),
-                   " --samples=N --seed=S [--radius=R] [--time_limit=S] --out=DIR"));
-  CheckFlagsOrExit2(argc, argv);
-  const std::vector<char*> positional = absl::ParseCommandLine(argc, argv);
-  if (positional.size() > 1) return Bad(absl::StrCat("unexpected argument ", positional[1]));
+  ToolSpec spec;
+  spec.usage = fixed_planner.empty()
+                   ? absl::StrCat("plan --scenario=FILE --planner=",
+                                  absl::StrJoin(PlannerNames(), "|"),
+                                  " --out=DIR [--samples=N] [--seed=S] [--radius=R] "
+                                  "[--time_limit=S] [--model_dir=DIR] [--refine=false]")
+                   : absl::StrCat("runs the planner ", fixed_planner,
+                                  "; the flags of //tools:plan (--planner optional): "
+                                  "--scenario=FILE --out=DIR [--samples=N] [--seed=S] ...");
+  spec.required = {"scenario", "out"};
+  if (fixed_planner.empty()) spec.required.push_back("planner");
+  InitTool(argc, argv, spec);
 
   PlanRequest req;
   req.planner = absl::GetFlag(FLAGS_planner);
@@ -95,8 +99,7 @@ int PlanMain(int argc, char** argv, const std::string& fixed_planner) {
   absl::StatusOr<PlanOutcome> outcome =
       PlanAndRefine(**setup, **planner, req.MakeTermination(), absl::GetFlag(FLAGS_refine));
   if (!outcome.ok()) {
-    std::cerr << "BUG: " << outcome.status().message() << "\n";
-    return 1;
+    return Bug(outcome.status().message());
   }
   const PlannerResult& result = outcome->result;
   if (result.status == PlannerStatus::kInvalidInput) {
@@ -112,7 +115,20 @@ int PlanMain(int argc, char** argv, const std::string& fixed_planner) {
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
   if (ec) return Bad(absl::StrCat("--out: cannot create ", out, ": ", ec.message()));
-  const nlohmann::json j = ResultJson(req, *scenario, *outcome, check);
+  nlohmann::json j = ResultJson(req, *scenario, *outcome, check);
+  // Caps are announced: a radius clamped by the steering's valid range
+  // (problem.max_radius, a learned model's training range) or by
+  // --max_radius, on stderr and in result.json ("radius_capped").
+  if (std::optional<nlohmann::json> capped =
+          RadiusCap(req.config, (*setup)->problem().max_radius, result.radius)) {
+    std::cerr << "note: radius capped: "
+              << ((*capped)["requested"].is_null()
+                      ? std::string("the FMT* rule's radius")
+                      : absl::StrFormat("--radius=%g", req.config.radius))
+              << " -> " << result.radius << " by " << (*capped)["by"].get<std::string>()
+              << "\n";
+    j["radius_capped"] = *capped;
+  }
   if (absl::Status s = WriteFileAtomically(out + "/result.json", j.dump(1) + "\n"); !s.ok()) {
     return Bad(std::string(s.message()));
   }
@@ -128,7 +144,7 @@ int PlanMain(int argc, char** argv, const std::string& fixed_planner) {
       !s.ok()) {
     return Bad(std::string(s.message()));
   }
-  std::printf("%s: %s, cost %.6g, time %.4f s, tree %d nodes, r = %.4g -> %s\n",
+  std::fprintf(stderr, "%s: %s, cost %.6g, time %.4f s, tree %d nodes, r = %.4g -> %s\n",
               req.planner.c_str(), PlannerStatusName(result.status), outcome->cost(),
               outcome->total_s(), result.tree.size(), result.radius, out.c_str());
   if (outcome->refinement) {
@@ -138,12 +154,10 @@ int PlanMain(int argc, char** argv, const std::string& fixed_planner) {
                  f.iterations);
   }
   if (!check.ok()) {
-    std::cerr << "BUG: the solution failed the independent check: " << check.message() << "\n";
-    return 1;
+    return Bug(absl::StrCat("the solution failed the independent check: ", check.message()));
   }
   if (!result.solved()) {
-    std::cerr << "no solution (" << PlannerStatusName(result.status) << "): " << result.message << "\n";
-    return 3;
+    return NoSolution(absl::StrCat(PlannerStatusName(result.status), ": ", result.message));
   }
   return 0;
 }

@@ -38,6 +38,11 @@ assert dups, "a PFF chain has control jumps at its edge boundaries"
 for i in dups:
     assert s["x"][i] == s["x"][i + 1] and s["u"][i] != s["u"][i + 1]
 PY
+# Streams: plan's summary is for people (stderr); nothing on stdout.
+[[ ! -s "$T/stdout" ]] || fail "plan printed on stdout: $(cat "$T/stdout")"
+grep -q "^fmt_pff: solved, cost" "$T/stderr" || fail "no summary line on stderr"
+# The DI steering has no model range: nothing capped, nothing announced.
+grep -q radius_capped "$T/a/result.json" && fail "radius_capped without a cap"
 grep -q "<polyline" "$T/a/plan.svg" || fail "plan.svg has no polylines"
 grep -q "#e0201b" "$T/a/plan.svg" || fail "plan.svg has no solution colour"
 
@@ -106,6 +111,9 @@ expect_rc 3 "$KINO" --scenario="$ENCLOSED" --samples=300 --out="$T/enc2"
 # Bad input: exit 2 with a message.
 expect_rc 2 "$PLAN" --scenario="$FOREST" --planner=rrt --out="$T/x"
 grep -q "unknown planner" "$T/stderr" || fail "unknown planner message"
+# The binary's name is not the planner's: a hint names the planner.
+expect_rc 2 "$PLAN" --scenario="$FOREST" --planner=fmt_star --out="$T/x"
+grep -q -- "--planner=fmt?" "$T/stderr" || fail "no hint for --planner=fmt_star: $(cat "$T/stderr")"
 expect_rc 2 "$PLAN" --scenario="$FOREST" --planner=fmt --samples=ten --out="$T/x"
 expect_rc 2 "$PLAN" --scenario="$FOREST" --planner=fmt --samples=0 --out="$T/x"
 expect_rc 2 "$PLAN" --scenario="$FOREST" --planner=fmt --radius=-1 --out="$T/x"

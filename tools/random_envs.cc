@@ -60,7 +60,7 @@
 #include "collision/scenario.h"
 #include "planning/planner_registry.h"
 #include "planning/solution_check.h"
-#include "tools/flag_check.h"
+#include "tools/cli.h"
 #include "tools/plan_lib.h"
 #include "tools/svg.h"
 
@@ -93,10 +93,7 @@ ABSL_FLAG(std::string, out, "", "output directory");
 namespace kinoplan {
 namespace {
 
-int Bad(const std::string& message) {
-  std::cerr << "error: " << message << "\n";
-  return 2;
-}
+int Bad(const std::string& message) { return BadInput(message); }
 
 // One environment's outcome.
 struct EnvResult {
@@ -232,12 +229,12 @@ uint64_t PlannerSeed(uint64_t seed, int index) {
 }
 
 int Run(int argc, char** argv) {
-  absl::SetProgramUsageMessage(
-      "random_envs --system=kinematic_car|double_integrator_2d --count=50 --seed=S "
-      "--samples=N --planner=fmt_pff --out=DIR");
-  CheckFlagsOrExit2(argc, argv);
-  const std::vector<char*> positional = absl::ParseCommandLine(argc, argv);
-  if (positional.size() > 1) return Bad(absl::StrCat("unexpected argument ", positional[1]));
+  ToolSpec spec;
+  spec.usage =
+      "random_envs --system=kinematic_car|double_integrator_2d --out=DIR [--count=50] "
+      "[--seed=S] [--samples=N] [--planner=NAME] [--refine]";
+  spec.required = {"out"};
+  InitTool(argc, argv, spec);
 
   RandomScenarioOptions env;
   env.system = absl::GetFlag(FLAGS_system);

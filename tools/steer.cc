@@ -21,8 +21,6 @@
 #include <vector>
 
 #include "absl/flags/flag.h"
-#include "absl/flags/parse.h"
-#include "absl/flags/usage.h"
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "absl/strings/ascii.h"
@@ -36,6 +34,7 @@
 #include "nlohmann/json.hpp"
 #include "steering/double_integrator_steering.h"
 #include "steering/steering.h"
+#include "tools/cli.h"
 
 // Strings throughout, parsed here, so that every bad value exits 2.
 ABSL_FLAG(std::string, system, "", "system to steer; only double_integrator_2d");
@@ -47,35 +46,6 @@ ABSL_FLAG(std::string, time_weight, "1", "w_t > 0, the cost per second");
 
 namespace kinoplan {
 namespace {
-
-constexpr int kBadArguments = 2;
-constexpr int kNoSolution = 3;
-
-// Rejects flags this tool does not define (absl would exit 1) and
-// positional arguments, before absl parses anything.
-absl::Status CheckArgumentNames(int argc, char** argv) {
-  const std::set<std::string> known = {"system",         "mode",        "from", "to",
-                                       "control_weight", "time_weight", "help", "helpfull"};
-  for (int i = 1; i < argc; ++i) {
-    absl::string_view arg = argv[i];
-    if (arg == "--") {
-      if (i + 1 < argc) return absl::InvalidArgumentError("unexpected positional arguments");
-      break;
-    }
-    if (!absl::ConsumePrefix(&arg, "--") && !absl::ConsumePrefix(&arg, "-")) {
-      return absl::InvalidArgumentError(absl::StrCat("unexpected positional argument '", arg,
-                                                     "' (flags are --name=value)"));
-    }
-    const size_t eq = arg.find('=');
-    const std::string name(arg.substr(0, eq));
-    if (known.count(name) == 0) {
-      return absl::InvalidArgumentError(absl::StrCat("unknown flag --", name));
-    }
-    // `--name value`: the next argument is the value.
-    if (eq == absl::string_view::npos && name != "help" && name != "helpfull") ++i;
-  }
-  return absl::OkStatus();
-}
 
 // Comma-separated finite numbers; exactly one of `counts` of them.
 absl::StatusOr<std::vector<double>> ParseNumbers(const std::string& flag,
@@ -158,18 +128,15 @@ absl::StatusOr<Request> ParseRequest() {
 }
 
 int Run(int argc, char** argv) {
-  absl::SetProgramUsageMessage(
+  ToolSpec spec;
+  spec.usage =
       "steer --system=double_integrator_2d --mode=full|pff --from=px,py,vx,vy "
-      "--to=px,py[,vx,vy] [--control_weight=r1,r2] [--time_weight=w]");
-  if (absl::Status s = CheckArgumentNames(argc, argv); !s.ok()) {
-    std::cerr << "steer: " << s.message() << "\n";
-    return kBadArguments;
-  }
-  absl::ParseCommandLine(argc, argv);
+      "--to=px,py[,vx,vy] [--control_weight=r1,r2] [--time_weight=w]";
+  spec.required = {"system", "mode", "from", "to"};
+  InitTool(argc, argv, spec);
   absl::StatusOr<Request> req = ParseRequest();
   if (!req.ok()) {
-    std::cerr << "steer: " << req.status().message() << "\n";
-    return kBadArguments;
+    return BadInput(req.status().message());
   }
   const DoubleIntegrator2D di;
   DoubleIntegrator2DSteering steer(di, req->cost);
@@ -182,8 +149,7 @@ int Run(int argc, char** argv) {
     ok = steer.SteerPartial(req->from, Eigen::Vector2d(req->to[0], req->to[1]), &edge);
   }
   if (!ok || !std::isfinite(edge.cost)) {
-    std::cerr << "steer: no solution\n";
-    return kNoSolution;
+    return NoSolution("the steering found no trajectory");
   }
   nlohmann::ordered_json out;
   out["cost"] = edge.cost;

@@ -11,7 +11,8 @@
 // also used reflected about the car's axis. Validation holds out whole
 // trajectories. Writes OUT/controller.kpnn and OUT/cost_to_go.kpnn (their
 // metadata records the data set, ranges, cost weights and training summary)
-// and prints one progress line per epoch and, last, one JSON summary line.
+// and prints one progress line per epoch on stderr and, last, one JSON
+// summary line on stdout.
 //
 // Exit codes: 0 success; 2 bad input (flags, unreadable or wrong data set).
 #include <filesystem>
@@ -20,8 +21,6 @@
 #include <vector>
 
 #include "absl/flags/flag.h"
-#include "absl/flags/parse.h"
-#include "absl/flags/usage.h"
 #include "absl/status/status.h"
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
@@ -32,6 +31,7 @@
 #include "learning/mlp.h"
 #include "learning/trainer.h"
 #include "nlohmann/json.hpp"
+#include "tools/cli.h"
 
 ABSL_FLAG(std::string, dataset, "", "optimal-trajectory data set (kinoplan-dataset file)");
 ABSL_FLAG(std::string, out, "", "output model directory (created if missing)");
@@ -49,7 +49,7 @@ ABSL_FLAG(int, patience, 20, "early stopping: epochs without validation improvem
 ABSL_FLAG(double, validation, 0.1, "share of trajectories held out for validation");
 ABSL_FLAG(uint64_t, seed, 1, "seed of initialisation, split and shuffling");
 ABSL_FLAG(int, threads, 2, "training threads (results do not depend on it)");
-ABSL_FLAG(double, time_limit_s, 1e9, "wall-clock budget per network");
+ABSL_FLAG(double, time_limit, 1e9, "wall-clock budget per network [s] (was --time_limit_s)");
 ABSL_FLAG(std::string, only, "", "train only 'controller' or 'cost_to_go' (the other is "
                                  "copied from --out if present)");
 
@@ -135,7 +135,7 @@ int Run() {
   options.validation_fraction = absl::GetFlag(FLAGS_validation);
   options.seed = absl::GetFlag(FLAGS_seed);
   options.num_threads = absl::GetFlag(FLAGS_threads);
-  options.time_limit_s = absl::GetFlag(FLAGS_time_limit_s);
+  options.time_limit_s = absl::GetFlag(FLAGS_time_limit);
   if (absl::Status s = options.Validate(); !s.ok()) {
     std::cerr << "train: " << s.message() << "\n";
     return kBadInput;
@@ -190,7 +190,7 @@ int Run() {
   }
   cost_data.inputs = controller_data.inputs;
   cost_data.groups = controller_data.groups;
-  std::cout << "train: " << data->trajectories.size() << " trajectories, " << n
+  std::cerr << "train: " << data->trajectories.size() << " trajectories, " << n
             << " samples (" << picked.size() << " x " << copies << "), features "
             << CarFeatureSetName(*features) << " (" << dim << ")" << std::endl;
 
@@ -251,7 +251,7 @@ int Run() {
     const TrainingData& td = which == 0 ? controller_data : cost_data;
     absl::StatusOr<TrainingSummary> s =
         TrainMlp(td, options, &net, [&](const EpochReport& r) {
-          std::cout << absl::StrFormat(
+          std::cerr << absl::StrFormat(
                            "[%s] epoch %d/%d  loss %.4e  val %.4e  best %.4e%s  lr %.2e  "
                            "%s  ETA %s",
                            names[which], r.epoch + 1, r.max_epochs, r.train_loss,
@@ -298,11 +298,10 @@ int Run() {
 }  // namespace kinoplan
 
 int main(int argc, char** argv) {
-  absl::SetProgramUsageMessage("train --dataset=FILE --out=DIR [options]");
-  std::vector<char*> rest = absl::ParseCommandLine(argc, argv);
-  if (rest.size() > 1) {
-    std::cerr << "train: unexpected positional argument '" << rest[1] << "'\n";
-    return kinoplan::kBadInput;
-  }
+  kinoplan::ToolSpec spec;
+  spec.usage = "train --dataset=FILE --out=DIR [options]";
+  spec.required = {"dataset", "out"};
+  spec.renamed = {{"time_limit_s", "time_limit"}};
+  kinoplan::InitTool(argc, argv, spec);
   return kinoplan::Run();
 }
