@@ -355,3 +355,13 @@ sh_test(
         "//data:scenarios/car_walls.json",
     ],
 )
+
+cc_test(
+    name = "plan_lib_test",
+    size = "small",
+    srcs = ["plan_lib_test.cc"],
+    deps = [
+        ":plan_lib",
+        "//third_party:gtest_main",
+    ],
+)

@@ -6,11 +6,15 @@
 //
 // NAME: a planner of planning/planner_registry.h (fmt_pff, ...).
 // Writes DIR/result.json (tools/plan_lib.h) and DIR/plan.svg atomically and
-// prints one summary line. Every solution goes through the independent
+// prints one summary line on stderr (nothing on stdout: tools/cli.h's
+// streams rule); a radius capped by problem.max_radius (a learned
+// steering's training range) or --max_radius is announced on stderr and in
+// result.json's "radius_capped". Every solution goes through the independent
 // CheckSolution; a failed check is a bug and exits 1.
-// Exit codes: 0 solved, 2 bad input (unknown flag or planner, bad number,
-// unreadable or invalid scenario, planner refuses the problem), 3 no
-// solution found (no_solution or timed_out; result.json is still written).
+// Exit codes (tools/cli.h, InitTool): 0 solved, 2 bad input (unknown flag or
+// planner, bad number, missing --scenario/--out/--planner, unreadable or
+// invalid scenario, planner refuses the problem), 3 no solution found
+// (no_solution or timed_out; result.json is still written).
 #ifndef KINOPLAN_TOOLS_PLAN_MAIN_H_
 #define KINOPLAN_TOOLS_PLAN_MAIN_H_
 
