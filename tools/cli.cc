@@ -1,6 +1,8 @@
 #include "tools/cli.h"
 
+#include <algorithm>
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <string>
 
@@ -11,8 +13,10 @@
 #include "absl/flags/reflection.h"
 #include "absl/flags/usage.h"
 #include "absl/flags/usage_config.h"
+#include "absl/strings/ascii.h"
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
+#include "absl/strings/str_split.h"
 
 namespace kinoplan {
 namespace {
@@ -52,6 +56,80 @@ Arg SplitArg(const std::string& text) {
   a.name = a.has_value ? body.substr(0, eq) : body;
   if (a.has_value) a.value = body.substr(eq + 1);
   return a;
+}
+
+// The flag checks of HandleHelpAndCheckFlags over `args` (argv without
+// argv[0], or the lines of a --flagfile, which are checked the same way).
+void CheckArgs(const std::vector<std::string>& args, const ToolSpec& spec, int depth) {
+  int positional = 0;
+  const int n = static_cast<int>(args.size());
+  for (int i = 0; i < n; ++i) {
+    const Arg a = SplitArg(args[i]);
+    if (a.text == "--") {
+      positional += n - i - 1;
+      if (spec.max_positional >= 0 && positional > spec.max_positional) {
+        ExitBadInput(absl::StrCat("unexpected argument '", args[i + 1],
+                                  "' (see --help for the arguments this tool takes)"));
+      }
+      break;
+    }
+    if (!a.is_flag) {
+      ++positional;
+      if (spec.max_positional >= 0 && positional > spec.max_positional) {
+        ExitBadInput(absl::StrCat("unexpected argument '", a.text, "' (this tool takes ",
+                                  spec.max_positional == 0 ? "no" : "fewer",
+                                  " positional arguments; see --help)"));
+      }
+      continue;
+    }
+    if (IsUsageFlag(a.name)) continue;
+    if (a.name == "flagfile") {
+      // absl reads these files itself and exits 1 on any error in them:
+      // check them here, line by line, with the same rules.
+      const std::string files = a.has_value ? a.value : (i + 1 < n ? args[++i] : "");
+      if (files.empty()) ExitBadInput("missing value for flag --flagfile");
+      if (depth > 8) ExitBadInput("--flagfile: nested more than 8 deep");
+      for (absl::string_view file : absl::StrSplit(files, ',', absl::SkipEmpty())) {
+        std::ifstream in{std::string(file)};
+        if (!in) ExitBadInput(absl::StrCat("--flagfile: cannot open ", file));
+        std::vector<std::string> lines;
+        for (std::string line; std::getline(in, line);) {
+          const absl::string_view t = absl::StripAsciiWhitespace(line);
+          if (t.empty() || t[0] == '#') continue;  // absl skips these too
+          if (t[0] != '-') {
+            ExitBadInput(absl::StrCat("--flagfile: ", file, ": '", t, "' is not a flag"));
+          }
+          lines.emplace_back(t);
+        }
+        CheckArgs(lines, spec, depth + 1);
+      }
+      continue;
+    }
+    absl::CommandLineFlag* flag = absl::FindCommandLineFlag(a.name);
+    if (flag == nullptr && !a.has_value && a.name.rfind("no", 0) == 0) {
+      absl::CommandLineFlag* negated = absl::FindCommandLineFlag(a.name.substr(2));
+      if (negated != nullptr && negated->IsOfType<bool>()) continue;
+    }
+    if (flag == nullptr) {
+      for (const auto& [old_name, new_name] : spec.renamed) {
+        if (a.name == old_name) {
+          ExitBadInput(absl::StrCat("--", old_name, " was renamed: use --", new_name,
+                                    " (the same value)"));
+        }
+      }
+      ExitBadInput(absl::StrCat("unknown flag --", a.name, " (see --help)"));
+    }
+    std::string value = a.value;
+    if (!a.has_value) {
+      if (flag->IsOfType<bool>()) continue;
+      if (i + 1 >= n) ExitBadInput(absl::StrCat("missing value for flag --", a.name));
+      value = args[++i];
+    }
+    std::string error;
+    if (!flag->ParseFrom(value, &error)) {
+      ExitBadInput(absl::StrCat("bad value for --", a.name, ": ", error));
+    }
+  }
 }
 
 }  // namespace
@@ -111,48 +189,8 @@ void HandleHelpAndCheckFlags(int argc, char** argv, const ToolSpec& spec) {
     std::exit(kExitOk);
   }
 
-  int positional = 0;
-  for (int i = 1; i < argc; ++i) {
-    const Arg a = SplitArg(argv[i]);
-    if (a.text == "--") {
-      positional += argc - i - 1;
-      break;
-    }
-    if (!a.is_flag) {
-      ++positional;
-      if (spec.max_positional >= 0 && positional > spec.max_positional) {
-        ExitBadInput(absl::StrCat("unexpected argument '", a.text, "' (this tool takes ",
-                                  spec.max_positional == 0 ? "no" : "fewer",
-                                  " positional arguments; see --help)"));
-      }
-      continue;
-    }
-    if (IsUsageFlag(a.name)) continue;
-    absl::CommandLineFlag* flag = absl::FindCommandLineFlag(a.name);
-    if (flag == nullptr && !a.has_value && a.name.rfind("no", 0) == 0) {
-      absl::CommandLineFlag* negated = absl::FindCommandLineFlag(a.name.substr(2));
-      if (negated != nullptr && negated->IsOfType<bool>()) continue;
-    }
-    if (flag == nullptr) {
-      for (const auto& [old_name, new_name] : spec.renamed) {
-        if (a.name == old_name) {
-          ExitBadInput(absl::StrCat("--", old_name, " was renamed: use --", new_name,
-                                    " (the same value)"));
-        }
-      }
-      ExitBadInput(absl::StrCat("unknown flag --", a.name, " (see --help)"));
-    }
-    std::string value = a.value;
-    if (!a.has_value) {
-      if (flag->IsOfType<bool>()) continue;
-      if (i + 1 >= argc) ExitBadInput(absl::StrCat("missing value for flag --", a.name));
-      value = argv[++i];
-    }
-    std::string error;
-    if (!flag->ParseFrom(value, &error)) {
-      ExitBadInput(absl::StrCat("bad value for --", a.name, ": ", error));
-    }
-  }
+  std::vector<std::string> args(argv + std::min(argc, 1), argv + argc);
+  CheckArgs(args, spec, /*depth=*/0);
 }
 
 std::vector<std::string> InitTool(int argc, char** argv, const ToolSpec& spec) {

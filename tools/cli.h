@@ -17,9 +17,10 @@
 //    stdout and exit 0;
 //  - an unknown flag (with a hint for a renamed one), a non-boolean flag
 //    without a value, a value that does not parse (number, bool, ...), a
-//    positional argument the tool does not take, or a required flag left
-//    empty exits 2 with "<tool>: error: <message naming the flag>" on stderr
-//    (absl's own ParseCommandLine would exit 1 for the flag errors).
+//    positional argument the tool does not take, an unreadable --flagfile or
+//    any of these in one, or a required flag left empty exits 2 with
+//    "<tool>: error: <message naming the flag>" on stderr (absl's own
+//    ParseCommandLine would exit 1 for the flag errors).
 // Then it parses the flags and returns the positional arguments (argv[0]
 // excluded).
 //

@@ -53,7 +53,13 @@ fi
 
 error_case no_such_flag_xyz --no_such_flag_xyz=1
 error_case no_such_flag_xyz "${EXAMPLE[@]}" --no_such_flag_xyz
+# Flags in a --flagfile are held to the same rules (absl alone would exit 1).
+printf -- '# a comment\n--no_such_flag_xyz=1\n' >"$T/bad.flags"
+error_case no_such_flag_xyz "${EXAMPLE[@]}" --flagfile="$T/bad.flags"
+error_case flagfile "${EXAMPLE[@]}" --flagfile="$T/missing.flags"
 if [[ -n $NUMERIC ]]; then
+  printf -- '--%s=12abc\n' "$NUMERIC" >"$T/num.flags"
+  error_case "$NUMERIC" "${EXAMPLE[@]}" --flagfile="$T/num.flags"
   error_case "$NUMERIC" "${EXAMPLE[@]}" "--$NUMERIC=12abc"
 fi
 for f in "${required[@]}"; do
