@@ -36,10 +36,12 @@ sh_test(
     args = [
         "$(rootpath :BUILD)",
         "$(rootpath :tool.bzl)",
+        "$(rootpath //:README.md)",
     ],
     data = [
         ":BUILD",
         ":tool.bzl",
+        "//:README.md",
     ],
 )
 
