@@ -11,7 +11,9 @@
 // status, message, solved, cost, tree_size, solution {t, x, u} (the whole
 // trajectory, samples <= 0.05 s apart and at every edge boundary, a control
 // jump as a repeated sample), solution_check ("ok" or the failure),
-// anytime [{iteration, cost}], counters {...}; and the only
+// anytime [{iteration, cost}], counters {...}; from //tools:plan also
+// radius_capped {requested, used, by} when the radius used is a cap
+// (RadiusCap below); and the only
 // non-deterministic fields: planning_time_s and timing {...}. Same inputs and
 // seed give the same file apart from those two (tested).
 #ifndef KINOPLAN_TOOLS_PLAN_LIB_H_

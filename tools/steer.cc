@@ -16,7 +16,6 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <set>
 #include <string>
 #include <vector>
 
