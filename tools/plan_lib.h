@@ -11,7 +11,9 @@
 // status, message, solved, cost, tree_size, solution {t, x, u} (the whole
 // trajectory, samples <= 0.05 s apart and at every edge boundary, a control
 // jump as a repeated sample), solution_check ("ok" or the failure),
-// anytime [{iteration, cost}], counters {...}; and the only
+// anytime [{iteration, cost}], counters {...}; from //tools:plan also
+// radius_capped {requested, used, by} when the radius used is a cap
+// (RadiusCap below); and the only
 // non-deterministic fields: planning_time_s and timing {...}. Same inputs and
 // seed give the same file apart from those two (tested).
 #ifndef KINOPLAN_TOOLS_PLAN_LIB_H_
@@ -100,6 +102,14 @@ inline constexpr const char* kRefinementTimingKey = "time_s";
 // `path` resolved against $BUILD_WORKING_DIRECTORY when relative and set
 // (bazel run runs tools inside the runfiles tree).
 std::string ResolveUserPath(const std::string& path);
+
+// When the radius a planner used (`used`, PlannerResult::radius) is a cap
+// and not what was asked: config.radius > used, or config.radius = 0 (the
+// FMT* rule) and used equals a cap. Returns {"requested": config.radius or
+// null for the rule, "used", "by": "learned steering's training range
+// (problem.max_radius)" or "--max_radius"}; nullopt when nothing was capped.
+std::optional<nlohmann::json> RadiusCap(const PlannerConfig& config, double problem_max_radius,
+                                        double used);
 
 }  // namespace kinoplan
 
