@@ -22,13 +22,6 @@ cc_library(
     ],
 )
 
-# Deprecated header (tools/compare.cc until it calls InitTool).
-cc_library(
-    name = "flag_check",
-    hdrs = ["flag_check.h"],
-    deps = [":cli"],
-)
-
 sh_test(
     name = "tool_macro_check",
     size = "small",
@@ -267,7 +260,7 @@ kinoplan_tool(
         "out",
     ],
     deps = [
-        ":flag_check",
+        ":cli",
         ":plan_lib",
         ":svg",
         "//base:atomic_file",

@@ -63,7 +63,7 @@
 #include "planning/planner_registry.h"
 #include "planning/refine.h"
 #include "planning/solution_check.h"
-#include "tools/flag_check.h"
+#include "tools/cli.h"
 #include "tools/plan_lib.h"
 #include "tools/svg.h"
 
@@ -185,11 +185,12 @@ std::vector<double> LogGrid(double first, double last, int k) {
 }  // namespace
 
 int CompareMain(int argc, char** argv) {
-  absl::SetProgramUsageMessage(
-      absl::StrCat("compare --scenario=FILE --planners=", absl::StrJoin(PlannerNames(), ","),
-                   " --seeds=K --out=DIR [--time_limit=S] [--refine]"));
-  CheckFlagsOrExit2(argc, argv);
-  absl::ParseCommandLine(argc, argv);
+  ToolSpec spec;
+  spec.usage = absl::StrCat("compare --scenario=FILE --planners=",
+                            absl::StrJoin(PlannerNames(), ","),
+                            " --seeds=K --out=DIR [--time_limit=S] [--refine]");
+  spec.required = {"scenario", "out"};
+  InitTool(argc, argv, spec);
   const std::string scenario_path = ResolveUserPath(absl::GetFlag(FLAGS_scenario));
   const std::string out = ResolveUserPath(absl::GetFlag(FLAGS_out));
   if (scenario_path.empty()) return Bad("--scenario is required");
@@ -360,22 +361,22 @@ int CompareMain(int argc, char** argv) {
     points = curves[ref].time_s;
   }
   std::string ratios = absl::StrCat("time_s,", reference.name, "_median_cost");
-  std::printf("%-10s %-14s", "time_s", reference.name.c_str());
+  std::fprintf(stderr, "%-10s %-14s", "time_s", reference.name.c_str());
   for (size_t i = 0; i < series.size(); ++i) {
     if (i == ref) continue;
     absl::StrAppend(&ratios, ",", series[i].name, "_median_cost,", series[i].name, "_over_",
                     reference.name);
-    std::printf(" %-20s %-7s", series[i].name.c_str(), "ratio");
+    std::fprintf(stderr, " %-20s %-7s", series[i].name.c_str(), "ratio");
   }
   ratios += "\n";
-  std::printf("\n");
+  std::fprintf(stderr, "\n");
   int rows = 0, compared = 0, fails = 0;
   double previous = kInf;
   bool monotone = true;
   for (double t : points) {
     const double c = MedianAt(reference.runs, reference.anytime, seeds, t);
     absl::StrAppendFormat(&ratios, "%.6f,%s", t, std::isfinite(c) ? absl::StrFormat("%.6g", c) : "");
-    std::printf("%-10.4f %s", t, Pad(Cell(c), 14).c_str());
+    std::fprintf(stderr, "%-10.4f %s", t, Pad(Cell(c), 14).c_str());
     if (std::isfinite(c)) {
       ++rows;
       if (c > 1.01 * previous) monotone = false;
@@ -392,23 +393,23 @@ int CompareMain(int argc, char** argv) {
       }
       absl::StrAppendFormat(&ratios, ",%s,%s", std::isfinite(o) ? absl::StrFormat("%.6g", o) : "",
                             both ? absl::StrFormat("%.4f", ratio) : "");
-      std::printf(" %s %s", Pad(Cell(o), 20).c_str(),
+      std::fprintf(stderr, " %s %s", Pad(Cell(o), 20).c_str(),
                   Pad(both ? Cell(ratio, "%.3f") : "—", 7).c_str());
     }
     ratios += "\n";
-    std::printf("\n");
+    std::fprintf(stderr, "\n");
   }
   if (rows == 0) {
-    std::printf("claim: no rows (%s has no median solution at any point)\n",
+    std::fprintf(stderr, "claim: no rows (%s has no median solution at any point)\n",
                 reference.name.c_str());
   } else {
-    std::printf("%s median cost never rises by more than 1%% along its points: %s\n",
+    std::fprintf(stderr, "%s median cost never rises by more than 1%% along its points: %s\n",
                 reference.name.c_str(), monotone ? "holds" : "FAILS");
     if (compared == 0) {
-      std::printf("claim: no comparisons (no other series has a median solution at these "
+      std::fprintf(stderr, "claim: no comparisons (no other series has a median solution at these "
                   "points)\n");
     } else {
-      std::printf(
+      std::fprintf(stderr, 
           "claim (%s median <= every other series' median at every %s point, %d comparisons): "
           "%s%s\n",
           reference.name.c_str(), reference.name.c_str(), compared, fails == 0 ? "holds" : "FAILS",
@@ -429,7 +430,7 @@ int CompareMain(int argc, char** argv) {
       return Bad(std::string(s.message()));
     }
   }
-  std::printf("wrote %s/compare.csv, compare.svg, ratios.csv\n", out.c_str());
+  std::fprintf(stderr, "wrote %s/compare.csv, compare.svg, ratios.csv\n", out.c_str());
   return 0;
 }
 

@@ -126,7 +126,8 @@ expect_rc 2 "$PLAN" --planner=fmt --out="$T/x"
 # compare: a tiny sweep writes its three files; bad planners exit 2.
 expect_rc 0 "$COMPARE" --scenario="$FOREST" --planners=fmt_pff,fmt_pff_paper,fmt,kino_rrt_star \
   --seeds=2 --samples_list=200,400 --time_limit=0.3 --out="$T/cmp"
-cp "$T/stdout" "$T/cmp.txt"
+[[ ! -s "$T/stdout" ]] || fail "compare writes people's text to stdout"
+cp "$T/stderr" "$T/cmp.txt"
 head -1 "$T/cmp/compare.csv" | grep -q "planner,seed,samples,time_s,cost" || fail "csv header"
 grep -q "^fmt_pff_paper,2,400," "$T/cmp/compare.csv" || fail "csv rows (fixed n)"
 grep -q "^fmt_pff,2," "$T/cmp/compare.csv" || fail "csv rows (anytime)"
