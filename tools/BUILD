@@ -344,8 +344,10 @@ sh_test(
         "$(rootpath :plan)",
         "$(rootpath //data:scenarios/car_forest.json)",
         "$(rootpath //data:scenarios/car_walls.json)",
+        "$(rootpath :compare)",
     ],
     data = [
+        ":compare",
         ":plan",
         "//data:scenarios/car_forest.json",
         "//data:scenarios/car_walls.json",

@@ -229,11 +229,20 @@ int CompareMain(int argc, char** argv) {
   } else {
     planners = absl::StrSplit(absl::GetFlag(FLAGS_planners), ',');
   }
+  // Every requested planner must apply to this scenario before any work.
   for (const std::string& p : planners) {
     PlanRequest r;
     r.planner = p;
+    r.config.radius = absl::GetFlag(FLAGS_radius);
     if (absl::Status s = r.Validate(); !s.ok()) {
       return Bad(absl::StrCat("--planners: ", s.message()));
+    }
+    absl::StatusOr<std::unique_ptr<Planner>> planner = MakePlanner(r);
+    if (!planner.ok()) return Bad(absl::StrCat("--planners: ", planner.status().message()));
+    if (absl::Status s = (*planner)->CheckApplicable(problem); !s.ok()) {
+      return Bad(absl::StrCat("--planners: ", p, " does not apply to ", scenario_path, ": ",
+                              s.message(), " (applicable: ",
+                              absl::StrJoin(ApplicablePlanners(problem), ", "), ")"));
     }
   }
 

@@ -6,9 +6,9 @@
 # refinement, which lowered its cost; the same seed gives
 # the same result.json (timings aside); a missing model directory and a cost
 # the models were not trained for exit 2 with a message.
-#   plan_car_test.sh PLAN CAR_FOREST CAR_WALLS
+#   plan_car_test.sh PLAN CAR_FOREST CAR_WALLS COMPARE
 set -euo pipefail
-PLAN=$1 FOREST=$2 WALLS=$3
+PLAN=$1 FOREST=$2 WALLS=$3 COMPARE=$4
 T="${TEST_TMPDIR:-$(mktemp -d)}"
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
@@ -70,4 +70,15 @@ PY
   --out="$T/nocap" >/dev/null 2>"$T/nocap.err" || [[ $? == 3 ]]
 grep -q "radius capped" "$T/nocap.err" && { echo "a cap announced below the range"; exit 1; }
 grep -q radius_capped "$T/nocap/result.json" && { echo "radius_capped below the range"; exit 1; }
+# compare refuses a planner that does not apply (kinodynamic FMT* needs a
+# full TPBVP, the learned car steering has none) before it plans anything.
+set +e
+"$COMPARE" --scenario="$FOREST" --planners=fmt_pff,fmt --seeds=1 --out="$T/cmp" >/dev/null 2>"$T/err3"
+rc3=$?
+set -e
+[[ $rc3 == 2 ]] || { cat "$T/err3"; fail "compare with an inapplicable planner: rc $rc3"; }
+grep -q "fmt does not apply" "$T/err3" || { cat "$T/err3"; fail "message does not name the planner"; }
+grep -q "applicable: fmt_pff" "$T/err3" || { cat "$T/err3"; fail "message does not list what applies"; }
+! grep -q "seed 1" "$T/err3" || fail "compare planned before refusing"
+[[ ! -e "$T/cmp/compare.csv" ]] || fail "compare wrote output before refusing"
 echo PASS
