@@ -7,11 +7,18 @@
 // inside the workspace (as a planner's edges are), cycled through. Points:
 // 4096 uniform points. The counter `free` is the fraction of free queries,
 // so a change in the mix of early-out and full tests is visible.
+//
+// BM_*Tiled/N: di_forest's 12 circles tiled over k x k copies of its
+// 20 x 20 m workspace (k = ceil(sqrt(N / 12)), tiles filled row by row and
+// cut at exactly N obstacles), queries uniform over the whole tiled
+// workspace: the same local obstacle density with N = 12 ... 100,000
+// obstacles, so a broadphase should make the cost flat in N.
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <random>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "benchmark/benchmark.h"
@@ -127,6 +134,73 @@ void BM_PathFree20(benchmark::State& state) {
   state.counters["free"] = static_cast<double>(free) / state.iterations();
 }
 BENCHMARK(BM_PathFree20);
+
+Scenario TiledForest(int n) {
+  const Scenario forest = Load("di_forest");
+  const int per_tile = static_cast<int>(forest.obstacles.size());
+  const int k = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n) / per_tile)));
+  const Eigen::Vector2d tile = forest.workspace_max - forest.workspace_min;
+  Scenario s = forest;
+  s.workspace_max = forest.workspace_min + k * tile;
+  s.obstacles.clear();
+  for (int t = 0; static_cast<int>(s.obstacles.size()) < n; ++t) {
+    const Eigen::Vector2d offset((t % k) * tile.x(), (t / k) * tile.y());
+    for (const Obstacle& o : forest.obstacles) {
+      if (static_cast<int>(s.obstacles.size()) == n) break;
+      Circle c = std::get<Circle>(o.shape);
+      c.center += offset;
+      s.obstacles.push_back(Obstacle{c});
+    }
+  }
+  return s;
+}
+
+void BM_PointFreeTiled(benchmark::State& state) {
+  const Scenario s = TiledForest(static_cast<int>(state.range(0)));
+  const CollisionChecker checker(s);
+  const Segments pts = RandomSegments(s, 7);
+  int i = 0;
+  int64_t free = 0;
+  for (auto _ : state) {
+    const bool f = checker.PointFree(pts.a[i]);
+    benchmark::DoNotOptimize(f);
+    free += f;
+    i = (i + 1) & (kCount - 1);
+  }
+  state.counters["free"] = static_cast<double>(free) / state.iterations();
+  state.counters["obstacles"] = checker.num_obstacles();
+}
+BENCHMARK(BM_PointFreeTiled)->Arg(12)->Arg(1000)->Arg(10000)->Arg(100000);
+
+void BM_SegmentFreeTiled(benchmark::State& state) {
+  const Scenario s = TiledForest(static_cast<int>(state.range(0)));
+  const CollisionChecker checker(s);
+  const Segments seg = RandomSegments(s, 42);
+  int i = 0;
+  int64_t free = 0;
+  for (auto _ : state) {
+    const bool f = checker.SegmentFree(seg.a[i], seg.b[i]);
+    benchmark::DoNotOptimize(f);
+    free += f;
+    i = (i + 1) & (kCount - 1);
+  }
+  state.counters["free"] = static_cast<double>(free) / state.iterations();
+  state.counters["obstacles"] = checker.num_obstacles();
+}
+BENCHMARK(BM_SegmentFreeTiled)->Arg(12)->Arg(1000)->Arg(10000)->Arg(100000);
+
+void BM_ClearanceTiled(benchmark::State& state) {
+  const Scenario s = TiledForest(static_cast<int>(state.range(0)));
+  const CollisionChecker checker(s);
+  const Segments pts = RandomSegments(s, 7);
+  int i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(checker.Clearance(pts.a[i]));
+    i = (i + 1) & (kCount - 1);
+  }
+  state.counters["obstacles"] = checker.num_obstacles();
+}
+BENCHMARK(BM_ClearanceTiled)->Arg(12)->Arg(1000)->Arg(10000)->Arg(100000);
 
 }  // namespace
 }  // namespace kinoplan
