@@ -47,6 +47,18 @@ cc_library(
     deps = ["//third_party:eigen"],
 )
 
+# The broadphase: a uniform grid of cells listing the boxes that overlap them.
+cc_library(
+    name = "uniform_grid",
+    srcs = ["uniform_grid.cc"],
+    hdrs = ["uniform_grid.h"],
+    deps = [
+        "//base:check",
+        "//third_party:absl_base",
+        "//third_party:eigen",
+    ],
+)
+
 # Point / segment / path queries and clearance against inflated obstacles.
 cc_library(
     name = "collision_checker",
@@ -56,6 +68,7 @@ cc_library(
         ":geometry",
         ":inflated_obstacle",
         ":scenario",
+        ":uniform_grid",
         "//base:check",
         "//third_party:eigen",
     ],
@@ -164,5 +177,21 @@ kinoplan_fuzz_harness(
         "//third_party:absl_status",
         "//third_party:absl_strings",
         "//third_party:eigen",
+    ],
+)
+
+# The broadphase changes no answer: every query against the scan of every
+# obstacle, on shipped, random and crowded scenarios.
+cc_test(
+    name = "collision_checker_equivalence_test",
+    size = "small",
+    srcs = ["collision_checker_equivalence_test.cc"],
+    data = ["//data:scenarios"],
+    deps = [
+        ":collision_checker",
+        ":geometry",
+        ":random_scenario",
+        ":scenario",
+        "//third_party:gtest_main",
     ],
 )

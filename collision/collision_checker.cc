@@ -1,14 +1,44 @@
 #include "collision/collision_checker.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
+#include <utility>
 #include <variant>
 
 #include "base/check.h"
 #include "collision/geometry.h"
 
 namespace kinoplan {
+namespace {
+
+uint64_t Bits(double x) {
+  uint64_t u;
+  std::memcpy(&u, &x, sizeof u);
+  return u;
+}
+
+// Positions (in `keys`' order) of the first occurrence of each distinct key,
+// ascending: O(n log n).
+template <std::size_t N>
+std::vector<std::size_t> FirstOccurrences(const std::vector<std::array<uint64_t, N>>& keys) {
+  std::vector<std::size_t> order(keys.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return keys[a] != keys[b] ? keys[a] < keys[b] : a < b;
+  });
+  std::vector<std::size_t> first;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    if (k == 0 || keys[order[k]] != keys[order[k - 1]]) first.push_back(order[k]);
+  }
+  std::sort(first.begin(), first.end());
+  return first;
+}
+
+}  // namespace
 
 CollisionChecker::CollisionChecker(const Scenario& scenario, double margin)
     : workspace_min_(scenario.workspace_min),
@@ -19,23 +49,45 @@ CollisionChecker::CollisionChecker(const Scenario& scenario, double margin)
       << "robot_radius = " << scenario.robot_radius;
   KINOPLAN_CHECK((workspace_min_.array() < workspace_max_.array()).all())
       << "empty workspace";
+  std::vector<Disc> discs;
+  std::vector<RoundedBox> boxes;
   for (const Obstacle& o : scenario.obstacles) {
     if (const Circle* c = std::get_if<Circle>(&o.shape)) {
       KINOPLAN_CHECK(c->radius >= 0) << "circle radius " << c->radius;
       const double r = c->radius + inflation_;
-      discs_.push_back(Disc{c->center, r, r * r});
+      discs.push_back(Disc{c->center, r, r * r,
+                           GridBox{c->center.x() - r, c->center.y() - r, c->center.x() + r,
+                                   c->center.y() + r}});
       obstacles_.push_back(InflatedObstacle::Disc(c->center, r));
-      disc_aabbs_.push_back(
-          Aabb{c->center.x() - r, c->center.y() - r, c->center.x() + r, c->center.y() + r});
     } else {
       const Box& b = std::get<Box>(o.shape);
       KINOPLAN_CHECK((b.min.array() <= b.max.array()).all()) << "box with min > max";
-      boxes_.push_back(RoundedBox{b.min, b.max});
+      boxes.push_back(RoundedBox{b.min, b.max,
+                                 GridBox{b.min.x() - inflation_, b.min.y() - inflation_,
+                                         b.max.x() + inflation_, b.max.y() + inflation_}});
       obstacles_.push_back(InflatedObstacle::RoundedBox(b.min, b.max, inflation_));
-      box_aabbs_.push_back(Aabb{b.min.x() - inflation_, b.min.y() - inflation_,
-                                b.max.x() + inflation_, b.max.y() + inflation_});
     }
   }
+  num_obstacles_ = static_cast<int>(obstacles_.size());
+  // Exact duplicates decide every query alike: keep the first of each.
+  std::vector<std::array<uint64_t, 3>> disc_keys;
+  for (const Disc& d : discs) {
+    disc_keys.push_back({Bits(d.center.x()), Bits(d.center.y()), Bits(d.radius)});
+  }
+  for (std::size_t i : FirstOccurrences(disc_keys)) discs_.push_back(discs[i]);
+  std::vector<std::array<uint64_t, 4>> box_keys;
+  for (const RoundedBox& b : boxes) {
+    box_keys.push_back({Bits(b.lo.x()), Bits(b.lo.y()), Bits(b.hi.x()), Bits(b.hi.y())});
+  }
+  for (std::size_t i : FirstOccurrences(box_keys)) boxes_.push_back(boxes[i]);
+
+  std::vector<GridBox> grid_boxes;
+  grid_boxes.reserve(discs_.size() + boxes_.size());
+  for (const Disc& d : discs_) grid_boxes.push_back(d.box);
+  for (const RoundedBox& b : boxes_) grid_boxes.push_back(b.box);
+  grid_ = UniformGrid(
+      GridBox{workspace_min_.x(), workspace_min_.y(), workspace_max_.x(), workspace_max_.y()},
+      grid_boxes);
 }
 
 bool CollisionChecker::PointFree(const Eigen::Vector2d& p) const {
@@ -44,13 +96,12 @@ bool CollisionChecker::PointFree(const Eigen::Vector2d& p) const {
         p.y() < workspace_max_.y())) {
     return false;
   }
-  for (const Disc& d : discs_) {
-    if ((p - d.center).squaredNorm() <= d.radius_squared) return false;
-  }
-  for (const RoundedBox& b : boxes_) {
-    if (geometry::PointInRoundedBox(p, b.lo, b.hi, inflation_)) return false;
-  }
-  return true;
+  const uint32_t nd = static_cast<uint32_t>(discs_.size());
+  return !grid_.AnyInCellOf(p, [&](uint32_t id) {
+    if (id < nd) return (p - discs_[id].center).squaredNorm() <= discs_[id].radius_squared;
+    const RoundedBox& b = boxes_[id - nd];
+    return geometry::PointInRoundedBox(p, b.lo, b.hi, inflation_);
+  });
 }
 
 bool CollisionChecker::SegmentFree(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
@@ -65,25 +116,19 @@ bool CollisionChecker::SegmentFree(const Eigen::Vector2d& a, const Eigen::Vector
   const double min_y = std::min(a.y(), b.y()), max_y = std::max(a.y(), b.y());
   // Closed boxes: an obstacle box that only touches the segment's box is
   // tested exactly.
-  auto overlaps = [&](const Aabb& box) {
+  auto overlaps = [&](const GridBox& box) {
     return box.min_x <= max_x && box.max_x >= min_x && box.min_y <= max_y && box.max_y >= min_y;
   };
-  const std::size_t nd = discs_.size();
-  for (std::size_t i = 0; i < nd; ++i) {
-    if (!overlaps(disc_aabbs_[i])) continue;
-    if (geometry::PointSegmentDistanceSquared(discs_[i].center, a, b) <=
-        discs_[i].radius_squared) {
-      return false;
+  const uint32_t nd = static_cast<uint32_t>(discs_.size());
+  return !grid_.AnyAlongSegment(a, b, [&](uint32_t id) {
+    if (id < nd) {
+      const Disc& d = discs_[id];
+      return overlaps(d.box) &&
+             geometry::PointSegmentDistanceSquared(d.center, a, b) <= d.radius_squared;
     }
-  }
-  const std::size_t nb = boxes_.size();
-  for (std::size_t i = 0; i < nb; ++i) {
-    if (!overlaps(box_aabbs_[i])) continue;
-    if (geometry::SegmentTouchesRoundedBox(a, b, boxes_[i].lo, boxes_[i].hi, inflation_)) {
-      return false;
-    }
-  }
-  return true;
+    const RoundedBox& r = boxes_[id - nd];
+    return overlaps(r.box) && geometry::SegmentTouchesRoundedBox(a, b, r.lo, r.hi, inflation_);
+  });
 }
 
 bool CollisionChecker::PathFree(absl::Span<const Eigen::Vector2d> points) const {
@@ -96,13 +141,39 @@ bool CollisionChecker::PathFree(absl::Span<const Eigen::Vector2d> points) const 
 }
 
 double CollisionChecker::Clearance(const Eigen::Vector2d& p) const {
-  if (std::isnan(p.x()) || std::isnan(p.y())) return -std::numeric_limits<double>::infinity();
+  // A NaN or infinite coordinate: every obstacle's term is +inf or finite
+  // and a workspace side's is -inf (or the point is NaN): -inf either way.
+  if (!std::isfinite(p.x()) || !std::isfinite(p.y())) {
+    return -std::numeric_limits<double>::infinity();
+  }
   double d = std::min(std::min(p.x() - workspace_min_.x(), workspace_max_.x() - p.x()),
                       std::min(p.y() - workspace_min_.y(), workspace_max_.y() - p.y()));
-  for (const Disc& disc : discs_) d = std::min(d, (p - disc.center).norm() - disc.radius);
-  for (const RoundedBox& b : boxes_) {
-    d = std::min(d, geometry::SignedDistanceToBox(p, b.lo, b.hi) - inflation_);
-  }
+  // Every obstacle's term is >= the distance from p to its bounding box
+  // (0 when p is inside the box), up to rounding far below the grid's slack:
+  // an obstacle whose box is farther than d + slack cannot lower d.
+  const double slack = grid_.slack();
+  auto may_lower = [&](const GridBox& box) {
+    const double dx = std::max({box.min_x - p.x(), 0.0, p.x() - box.max_x});
+    const double dy = std::max({box.min_y - p.y(), 0.0, p.y() - box.max_y});
+    if (dx == 0.0 && dy == 0.0) return true;
+    const double bound = d + slack;
+    return bound >= 0.0 && dx * dx + dy * dy <= bound * bound;
+  };
+  const uint32_t nd = static_cast<uint32_t>(discs_.size());
+  grid_.VisitNearestFirst(
+      p,
+      [&](uint32_t id) {
+        if (id < nd) {
+          const Disc& disc = discs_[id];
+          if (may_lower(disc.box)) d = std::min(d, (p - disc.center).norm() - disc.radius);
+        } else {
+          const RoundedBox& b = boxes_[id - nd];
+          if (may_lower(b.box)) {
+            d = std::min(d, geometry::SignedDistanceToBox(p, b.lo, b.hi) - inflation_);
+          }
+        }
+      },
+      [&](double lower_bound) { return lower_bound > d; });
   return d;
 }
 

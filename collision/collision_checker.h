@@ -26,11 +26,25 @@
 // see collision/geometry.h), up to floating-point rounding within a few ulps
 // of a boundary. Overlapping obstacles are fine.
 //
-// Cost: every segment query does one axis-aligned bounding-box reject test
-// per obstacle (the boxes of the inflated obstacles are precomputed) and the
-// exact test only for obstacles whose box overlaps the segment's; queries do
-// not allocate and the checker is immutable after construction, so it can be
-// shared between threads.
+// Cost: a broadphase (collision/uniform_grid.h, a uniform grid over the
+// workspace and the inflated obstacles' bounding boxes, built once in the
+// constructor in O(n log n)) hands each query only the obstacles near it:
+// PointFree tests the obstacles of the point's cell, SegmentFree those of the
+// cells the segment crosses (after today's bounding-box reject test), and
+// Clearance searches rings of cells outwards from the point and stops when no
+// unvisited obstacle can be nearer than the best found, so it stays exact.
+// The narrow phase is the exact test above. For obstacles of similar size
+// spread over the workspace the cost does not grow with their number
+// (collision_benchmark: 10 or 100,000 obstacles cost about the same); it
+// grows where many obstacles crowd the same cells, and Clearance far from
+// every obstacle walks the empty cells up to the nearest one or the
+// workspace side. Obstacles that are exact duplicates (the same inflated
+// shape, bit for bit) are registered once. The answers are those of testing
+// every obstacle (the equivalence test checks them against that scan):
+// the same booleans and the same Clearance values (the minimum is taken over
+// a subset that provably contains the minimiser; only the sign of a zero
+// could differ). Queries do not allocate and the checker is immutable after
+// construction, so it can be shared between threads.
 #ifndef KINOPLAN_COLLISION_COLLISION_CHECKER_H_
 #define KINOPLAN_COLLISION_COLLISION_CHECKER_H_
 
@@ -42,6 +56,7 @@
 #include "absl/types/span.h"
 #include "collision/inflated_obstacle.h"
 #include "collision/scenario.h"
+#include "collision/uniform_grid.h"
 
 namespace kinoplan {
 
@@ -101,31 +116,30 @@ class CollisionChecker {
 
   // robot_radius + margin: how far every obstacle is inflated.
   double inflation() const { return inflation_; }
-  int num_obstacles() const { return static_cast<int>(discs_.size() + boxes_.size()); }
+  int num_obstacles() const { return num_obstacles_; }
 
  private:
-  // Axis-aligned bounding box of an inflated obstacle.
-  struct Aabb {
-    double min_x, min_y, max_x, max_y;
-  };
   struct Disc {
     Eigen::Vector2d center;
     double radius;          // inflated
     double radius_squared;  // inflated, squared
+    GridBox box;            // bounding box of the inflated disc
   };
   struct RoundedBox {
     Eigen::Vector2d lo, hi;  // the box as written; rounded by inflation_
+    GridBox box;             // bounding box of the rounded box
   };
 
   Eigen::Vector2d workspace_min_, workspace_max_;
   double inflation_;
-  // Circles and boxes in separate arrays (each in file order), with the
-  // bounding boxes alongside: disc_aabbs_[i] bounds discs_[i].
+  // The distinct circles and boxes (duplicates dropped), each in file order
+  // of their first occurrence; every obstacle is in obstacles_.
   std::vector<Disc> discs_;
-  std::vector<Aabb> disc_aabbs_;
   std::vector<RoundedBox> boxes_;
-  std::vector<Aabb> box_aabbs_;
-  std::vector<InflatedObstacle> obstacles_;  // file order
+  std::vector<InflatedObstacle> obstacles_;  // file order, duplicates kept
+  int num_obstacles_ = 0;
+  // Broadphase id i < discs_.size() is discs_[i], else boxes_[i - discs_.size()].
+  UniformGrid grid_;
 };
 
 }  // namespace kinoplan
