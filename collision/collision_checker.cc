@@ -85,6 +85,8 @@ CollisionChecker::CollisionChecker(const Scenario& scenario, double margin)
   grid_boxes.reserve(discs_.size() + boxes_.size());
   for (const Disc& d : discs_) grid_boxes.push_back(d.box);
   for (const RoundedBox& b : boxes_) grid_boxes.push_back(b.box);
+  use_grid_ = discs_.size() + boxes_.size() > kScanUpTo;
+  if (!use_grid_) return;
   grid_ = UniformGrid(
       GridBox{workspace_min_.x(), workspace_min_.y(), workspace_max_.x(), workspace_max_.y()},
       grid_boxes);
@@ -96,12 +98,14 @@ bool CollisionChecker::PointFree(const Eigen::Vector2d& p) const {
         p.y() < workspace_max_.y())) {
     return false;
   }
-  const uint32_t nd = static_cast<uint32_t>(discs_.size());
-  return !grid_.AnyInCellOf(p, [&](uint32_t id) {
-    if (id < nd) return (p - discs_[id].center).squaredNorm() <= discs_[id].radius_squared;
-    const RoundedBox& b = boxes_[id - nd];
+  auto hits_disc = [&](const Disc& d) { return (p - d.center).squaredNorm() <= d.radius_squared; };
+  auto hits_box = [&](const RoundedBox& b) {
     return geometry::PointInRoundedBox(p, b.lo, b.hi, inflation_);
-  });
+  };
+  if (!use_grid_) return Scan(hits_disc, hits_box);
+  const uint32_t nd = static_cast<uint32_t>(discs_.size());
+  return !grid_.AnyInCellOf(
+      p, [&](uint32_t id) { return id < nd ? hits_disc(discs_[id]) : hits_box(boxes_[id - nd]); });
 }
 
 bool CollisionChecker::SegmentFree(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
@@ -119,15 +123,17 @@ bool CollisionChecker::SegmentFree(const Eigen::Vector2d& a, const Eigen::Vector
   auto overlaps = [&](const GridBox& box) {
     return box.min_x <= max_x && box.max_x >= min_x && box.min_y <= max_y && box.max_y >= min_y;
   };
+  auto hits_disc = [&](const Disc& d) {
+    return overlaps(d.box) &&
+           geometry::PointSegmentDistanceSquared(d.center, a, b) <= d.radius_squared;
+  };
+  auto hits_box = [&](const RoundedBox& r) {
+    return overlaps(r.box) && geometry::SegmentTouchesRoundedBox(a, b, r.lo, r.hi, inflation_);
+  };
+  if (!use_grid_) return Scan(hits_disc, hits_box);
   const uint32_t nd = static_cast<uint32_t>(discs_.size());
   return !grid_.AnyAlongSegment(a, b, [&](uint32_t id) {
-    if (id < nd) {
-      const Disc& d = discs_[id];
-      return overlaps(d.box) &&
-             geometry::PointSegmentDistanceSquared(d.center, a, b) <= d.radius_squared;
-    }
-    const RoundedBox& r = boxes_[id - nd];
-    return overlaps(r.box) && geometry::SegmentTouchesRoundedBox(a, b, r.lo, r.hi, inflation_);
+    return id < nd ? hits_disc(discs_[id]) : hits_box(boxes_[id - nd]);
   });
 }
 
@@ -148,6 +154,13 @@ double CollisionChecker::Clearance(const Eigen::Vector2d& p) const {
   }
   double d = std::min(std::min(p.x() - workspace_min_.x(), workspace_max_.x() - p.x()),
                       std::min(p.y() - workspace_min_.y(), workspace_max_.y() - p.y()));
+  if (!use_grid_) {
+    for (const Disc& disc : discs_) d = std::min(d, (p - disc.center).norm() - disc.radius);
+    for (const RoundedBox& b : boxes_) {
+      d = std::min(d, geometry::SignedDistanceToBox(p, b.lo, b.hi) - inflation_);
+    }
+    return d;
+  }
   // Every obstacle's term is >= the distance from p to its bounding box
   // (0 when p is inside the box), up to rounding far below the grid's slack:
   // an obstacle whose box is farther than d + slack cannot lower d.

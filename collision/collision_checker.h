@@ -26,7 +26,9 @@
 // see collision/geometry.h), up to floating-point rounding within a few ulps
 // of a boundary. Overlapping obstacles are fine.
 //
-// Cost: a broadphase (collision/uniform_grid.h, a uniform grid over the
+// Cost: up to 16 distinct obstacles every query tests them all (one
+// bounding-box reject test per obstacle before the exact segment test).
+// Beyond, a broadphase (collision/uniform_grid.h, a uniform grid over the
 // workspace and the inflated obstacles' bounding boxes, built once in the
 // constructor in O(n log n)) hands each query only the obstacles near it:
 // PointFree tests the obstacles of the point's cell, SegmentFree those of the
@@ -138,7 +140,26 @@ class CollisionChecker {
   std::vector<RoundedBox> boxes_;
   std::vector<InflatedObstacle> obstacles_;  // file order, duplicates kept
   int num_obstacles_ = 0;
-  // Broadphase id i < discs_.size() is discs_[i], else boxes_[i - discs_.size()].
+  // Up to this many distinct obstacles every query scans them all: faster
+  // than the grid there (collision_benchmark on di_forest's 12: segment
+  // 12 ns scanned, 28 ns through a one-cell grid).
+  static constexpr std::size_t kScanUpTo = 16;
+
+  // True when no hit_disc(discs_[i]) nor hit_box(boxes_[i]) (the scan).
+  template <typename DiscTest, typename BoxTest>
+  bool Scan(const DiscTest& hit_disc, const BoxTest& hit_box) const {
+    for (const Disc& d : discs_) {
+      if (hit_disc(d)) return false;
+    }
+    for (const RoundedBox& b : boxes_) {
+      if (hit_box(b)) return false;
+    }
+    return true;
+  }
+
+  // More than kScanUpTo distinct obstacles: the broadphase, where id
+  // i < discs_.size() is discs_[i], else boxes_[i - discs_.size()].
+  bool use_grid_ = false;
   UniformGrid grid_;
 };
 

@@ -284,6 +284,10 @@ TEST(CollisionCheckerEquivalenceTest, CrowdedScenarios) {
   ExpectSameAnswers(Crowded(4, 1000, V(1e6, 1e6), V(3, 3), 0.0), 4, 0.0, &compared);
   ExpectSameAnswers(Crowded(5, 100, V(0, 0), V(1e-3, 1e-3), 0.0), 5, 0.0, &compared);
   ExpectSameAnswers(Crowded(6, 1, V(0, 0), V(20, 20), 0.3), 6, 0.0, &compared);
+  // Around the checker's switch from scanning to the grid (16 obstacles).
+  ExpectSameAnswers(Crowded(9, 16, V(0, 0), V(20, 20), 0.3), 9, 0.0, &compared);
+  ExpectSameAnswers(Crowded(10, 17, V(0, 0), V(20, 20), 0.3), 10, 0.0, &compared);
+  ExpectSameAnswers(Crowded(11, 40, V(0, 0), V(20, 20), 0.0), 11, 0.02, &compared);
   ExpectSameAnswers(Crowded(7, 0, V(0, 0), V(20, 20), 0.3), 7, 0.0, &compared);
   EXPECT_GT(compared, 100000);
 }
