@@ -202,5 +202,15 @@ void BM_ClearanceTiled(benchmark::State& state) {
 }
 BENCHMARK(BM_ClearanceTiled)->Arg(12)->Arg(1000)->Arg(10000)->Arg(100000);
 
+// Building the checker (and its broadphase) once per scenario.
+void BM_BuildTiled(benchmark::State& state) {
+  const Scenario s = TiledForest(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    const CollisionChecker checker(s);
+    benchmark::DoNotOptimize(checker.num_obstacles());
+  }
+}
+BENCHMARK(BM_BuildTiled)->Arg(1000)->Arg(100000)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 }  // namespace kinoplan
