@@ -18,6 +18,7 @@
 #include <iostream>
 #include <random>
 #include <string>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -64,21 +65,31 @@ Segments RandomSegments(const Scenario& s, uint64_t seed) {
   return out;
 }
 
+// Runs query(i) with i cycling through the kCount precomputed inputs; for
+// boolean queries the counter `free` is the fraction of true answers.
+template <typename Query>
+void CycleQueries(benchmark::State& state, const CollisionChecker& checker, const Query& query) {
+  using Result = decltype(query(0));
+  int i = 0;
+  int64_t free = 0;
+  for (auto _ : state) {
+    const Result r = query(i);
+    benchmark::DoNotOptimize(r);
+    if constexpr (std::is_same_v<Result, bool>) free += r;
+    i = (i + 1) & (kCount - 1);
+  }
+  if constexpr (std::is_same_v<Result, bool>) {
+    state.counters["free"] = static_cast<double>(free) / state.iterations();
+  }
+  state.counters["obstacles"] = checker.num_obstacles();
+}
+
 void BM_SegmentFree(benchmark::State& state, const std::string& name, double robot_radius) {
   Scenario s = Load(name);
   s.robot_radius = robot_radius;
   const CollisionChecker checker(s);
   const Segments seg = RandomSegments(s, 42);
-  int i = 0;
-  int64_t free = 0;
-  for (auto _ : state) {
-    const bool f = checker.SegmentFree(seg.a[i], seg.b[i]);
-    benchmark::DoNotOptimize(f);
-    free += f;
-    i = (i + 1) & (kCount - 1);
-  }
-  state.counters["free"] = static_cast<double>(free) / state.iterations();
-  state.counters["obstacles"] = checker.num_obstacles();
+  CycleQueries(state, checker, [&](int i) { return checker.SegmentFree(seg.a[i], seg.b[i]); });
 }
 BENCHMARK_CAPTURE(BM_SegmentFree, di_forest, std::string("di_forest"), 0.0);
 BENCHMARK_CAPTURE(BM_SegmentFree, di_forest_r0.3, std::string("di_forest"), 0.3);
@@ -88,15 +99,7 @@ void BM_PointFree(benchmark::State& state) {
   const Scenario s = Load("di_forest");
   const CollisionChecker checker(s);
   const Segments pts = RandomSegments(s, 7);
-  int i = 0;
-  int64_t free = 0;
-  for (auto _ : state) {
-    const bool f = checker.PointFree(pts.a[i]);
-    benchmark::DoNotOptimize(f);
-    free += f;
-    i = (i + 1) & (kCount - 1);
-  }
-  state.counters["free"] = static_cast<double>(free) / state.iterations();
+  CycleQueries(state, checker, [&](int i) { return checker.PointFree(pts.a[i]); });
 }
 BENCHMARK(BM_PointFree);
 
@@ -104,11 +107,7 @@ void BM_Clearance(benchmark::State& state) {
   const Scenario s = Load("di_forest");
   const CollisionChecker checker(s);
   const Segments pts = RandomSegments(s, 7);
-  int i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(checker.Clearance(pts.a[i]));
-    i = (i + 1) & (kCount - 1);
-  }
+  CycleQueries(state, checker, [&](int i) { return checker.Clearance(pts.a[i]); });
 }
 BENCHMARK(BM_Clearance);
 
@@ -159,16 +158,7 @@ void BM_PointFreeTiled(benchmark::State& state) {
   const Scenario s = TiledForest(static_cast<int>(state.range(0)));
   const CollisionChecker checker(s);
   const Segments pts = RandomSegments(s, 7);
-  int i = 0;
-  int64_t free = 0;
-  for (auto _ : state) {
-    const bool f = checker.PointFree(pts.a[i]);
-    benchmark::DoNotOptimize(f);
-    free += f;
-    i = (i + 1) & (kCount - 1);
-  }
-  state.counters["free"] = static_cast<double>(free) / state.iterations();
-  state.counters["obstacles"] = checker.num_obstacles();
+  CycleQueries(state, checker, [&](int i) { return checker.PointFree(pts.a[i]); });
 }
 BENCHMARK(BM_PointFreeTiled)->Arg(12)->Arg(1000)->Arg(10000)->Arg(100000);
 
@@ -176,16 +166,7 @@ void BM_SegmentFreeTiled(benchmark::State& state) {
   const Scenario s = TiledForest(static_cast<int>(state.range(0)));
   const CollisionChecker checker(s);
   const Segments seg = RandomSegments(s, 42);
-  int i = 0;
-  int64_t free = 0;
-  for (auto _ : state) {
-    const bool f = checker.SegmentFree(seg.a[i], seg.b[i]);
-    benchmark::DoNotOptimize(f);
-    free += f;
-    i = (i + 1) & (kCount - 1);
-  }
-  state.counters["free"] = static_cast<double>(free) / state.iterations();
-  state.counters["obstacles"] = checker.num_obstacles();
+  CycleQueries(state, checker, [&](int i) { return checker.SegmentFree(seg.a[i], seg.b[i]); });
 }
 BENCHMARK(BM_SegmentFreeTiled)->Arg(12)->Arg(1000)->Arg(10000)->Arg(100000);
 
@@ -193,12 +174,7 @@ void BM_ClearanceTiled(benchmark::State& state) {
   const Scenario s = TiledForest(static_cast<int>(state.range(0)));
   const CollisionChecker checker(s);
   const Segments pts = RandomSegments(s, 7);
-  int i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(checker.Clearance(pts.a[i]));
-    i = (i + 1) & (kCount - 1);
-  }
-  state.counters["obstacles"] = checker.num_obstacles();
+  CycleQueries(state, checker, [&](int i) { return checker.Clearance(pts.a[i]); });
 }
 BENCHMARK(BM_ClearanceTiled)->Arg(12)->Arg(1000)->Arg(10000)->Arg(100000);
 
