@@ -7,11 +7,19 @@
 // inside the workspace (as a planner's edges are), cycled through. Points:
 // 4096 uniform points. The counter `free` is the fraction of free queries,
 // so a change in the mix of early-out and full tests is visible.
+//
+// BM_*Tiled/N: di_forest's 12 circles tiled over k x k copies of its
+// 20 x 20 m workspace (k = ceil(sqrt(N / 12)), tiles filled row by row and
+// cut at exactly N obstacles), queries uniform over the whole tiled
+// workspace: the same local obstacle density with N = 12 ... 100,000
+// obstacles, so a broadphase should make the cost flat in N.
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <random>
 #include <string>
+#include <type_traits>
+#include <variant>
 #include <vector>
 
 #include "benchmark/benchmark.h"
@@ -57,21 +65,31 @@ Segments RandomSegments(const Scenario& s, uint64_t seed) {
   return out;
 }
 
+// Runs query(i) with i cycling through the kCount precomputed inputs; for
+// boolean queries the counter `free` is the fraction of true answers.
+template <typename Query>
+void CycleQueries(benchmark::State& state, const CollisionChecker& checker, const Query& query) {
+  using Result = decltype(query(0));
+  int i = 0;
+  int64_t free = 0;
+  for (auto _ : state) {
+    const Result r = query(i);
+    benchmark::DoNotOptimize(r);
+    if constexpr (std::is_same_v<Result, bool>) free += r;
+    i = (i + 1) & (kCount - 1);
+  }
+  if constexpr (std::is_same_v<Result, bool>) {
+    state.counters["free"] = static_cast<double>(free) / state.iterations();
+  }
+  state.counters["obstacles"] = checker.num_obstacles();
+}
+
 void BM_SegmentFree(benchmark::State& state, const std::string& name, double robot_radius) {
   Scenario s = Load(name);
   s.robot_radius = robot_radius;
   const CollisionChecker checker(s);
   const Segments seg = RandomSegments(s, 42);
-  int i = 0;
-  int64_t free = 0;
-  for (auto _ : state) {
-    const bool f = checker.SegmentFree(seg.a[i], seg.b[i]);
-    benchmark::DoNotOptimize(f);
-    free += f;
-    i = (i + 1) & (kCount - 1);
-  }
-  state.counters["free"] = static_cast<double>(free) / state.iterations();
-  state.counters["obstacles"] = checker.num_obstacles();
+  CycleQueries(state, checker, [&](int i) { return checker.SegmentFree(seg.a[i], seg.b[i]); });
 }
 BENCHMARK_CAPTURE(BM_SegmentFree, di_forest, std::string("di_forest"), 0.0);
 BENCHMARK_CAPTURE(BM_SegmentFree, di_forest_r0.3, std::string("di_forest"), 0.3);
@@ -81,15 +99,7 @@ void BM_PointFree(benchmark::State& state) {
   const Scenario s = Load("di_forest");
   const CollisionChecker checker(s);
   const Segments pts = RandomSegments(s, 7);
-  int i = 0;
-  int64_t free = 0;
-  for (auto _ : state) {
-    const bool f = checker.PointFree(pts.a[i]);
-    benchmark::DoNotOptimize(f);
-    free += f;
-    i = (i + 1) & (kCount - 1);
-  }
-  state.counters["free"] = static_cast<double>(free) / state.iterations();
+  CycleQueries(state, checker, [&](int i) { return checker.PointFree(pts.a[i]); });
 }
 BENCHMARK(BM_PointFree);
 
@@ -97,11 +107,7 @@ void BM_Clearance(benchmark::State& state) {
   const Scenario s = Load("di_forest");
   const CollisionChecker checker(s);
   const Segments pts = RandomSegments(s, 7);
-  int i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(checker.Clearance(pts.a[i]));
-    i = (i + 1) & (kCount - 1);
-  }
+  CycleQueries(state, checker, [&](int i) { return checker.Clearance(pts.a[i]); });
 }
 BENCHMARK(BM_Clearance);
 
@@ -127,6 +133,60 @@ void BM_PathFree20(benchmark::State& state) {
   state.counters["free"] = static_cast<double>(free) / state.iterations();
 }
 BENCHMARK(BM_PathFree20);
+
+Scenario TiledForest(int n) {
+  const Scenario forest = Load("di_forest");
+  const int per_tile = static_cast<int>(forest.obstacles.size());
+  const int k = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n) / per_tile)));
+  const Eigen::Vector2d tile = forest.workspace_max - forest.workspace_min;
+  Scenario s = forest;
+  s.workspace_max = forest.workspace_min + k * tile;
+  s.obstacles.clear();
+  for (int t = 0; static_cast<int>(s.obstacles.size()) < n; ++t) {
+    const Eigen::Vector2d offset((t % k) * tile.x(), (t / k) * tile.y());
+    for (const Obstacle& o : forest.obstacles) {
+      if (static_cast<int>(s.obstacles.size()) == n) break;
+      Circle c = std::get<Circle>(o.shape);
+      c.center += offset;
+      s.obstacles.push_back(Obstacle{c});
+    }
+  }
+  return s;
+}
+
+void BM_PointFreeTiled(benchmark::State& state) {
+  const Scenario s = TiledForest(static_cast<int>(state.range(0)));
+  const CollisionChecker checker(s);
+  const Segments pts = RandomSegments(s, 7);
+  CycleQueries(state, checker, [&](int i) { return checker.PointFree(pts.a[i]); });
+}
+BENCHMARK(BM_PointFreeTiled)->Arg(12)->Arg(1000)->Arg(10000)->Arg(100000);
+
+void BM_SegmentFreeTiled(benchmark::State& state) {
+  const Scenario s = TiledForest(static_cast<int>(state.range(0)));
+  const CollisionChecker checker(s);
+  const Segments seg = RandomSegments(s, 42);
+  CycleQueries(state, checker, [&](int i) { return checker.SegmentFree(seg.a[i], seg.b[i]); });
+}
+BENCHMARK(BM_SegmentFreeTiled)->Arg(12)->Arg(1000)->Arg(10000)->Arg(100000);
+
+void BM_ClearanceTiled(benchmark::State& state) {
+  const Scenario s = TiledForest(static_cast<int>(state.range(0)));
+  const CollisionChecker checker(s);
+  const Segments pts = RandomSegments(s, 7);
+  CycleQueries(state, checker, [&](int i) { return checker.Clearance(pts.a[i]); });
+}
+BENCHMARK(BM_ClearanceTiled)->Arg(12)->Arg(1000)->Arg(10000)->Arg(100000);
+
+// Building the checker (and its broadphase) once per scenario.
+void BM_BuildTiled(benchmark::State& state) {
+  const Scenario s = TiledForest(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    const CollisionChecker checker(s);
+    benchmark::DoNotOptimize(checker.num_obstacles());
+  }
+}
+BENCHMARK(BM_BuildTiled)->Arg(1000)->Arg(100000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace kinoplan
