@@ -97,6 +97,7 @@ cc_library(
     hdrs = ["planner.h"],
     deps = [
         ":problem",
+        ":refined_plan",
         ":tree",
         "//base:check",
         "//dynamics:trajectory",
@@ -179,6 +180,8 @@ cc_library(
     srcs = ["fmt_pff.cc"],
     hdrs = ["fmt_pff.h"],
     deps = [
+        "//base:check",
+        "//collision:collision_checker",
         ":connect",
         ":connection_radius",
         ":exact_rewire",
@@ -186,6 +189,7 @@ cc_library(
         ":goal_region",
         ":planner",
         ":problem",
+        ":refine",
         ":sample_set",
         ":sampler",
         "//third_party:absl_status",
@@ -496,6 +500,7 @@ cc_library(
     hdrs = ["refine.h"],
     deps = [
         ":problem",
+        ":refined_plan",
         ":solution_check",
         "//collision:collision_checker",
         "//dynamics:trajectory",
@@ -503,6 +508,13 @@ cc_library(
         "//third_party:absl_status",
         "//third_party:absl_strings",
     ],
+)
+
+# What RefinePlan returns (a plain struct; PlannerResult carries one).
+cc_library(
+    name = "refined_plan",
+    hdrs = ["refined_plan.h"],
+    deps = ["//dynamics:trajectory"],
 )
 
 # Stored plans and their problems, for the refinement's tests and benchmark.

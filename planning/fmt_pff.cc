@@ -12,6 +12,7 @@
 #include "planning/connection_radius.h"
 #include "planning/exact_rewire.h"
 #include "planning/fmt_search.h"
+#include "base/check.h"
 #include "planning/goal_region.h"
 #include "planning/sample_set.h"
 #include "planning/sampler.h"
@@ -59,6 +60,12 @@ absl::Status FmtPffOptions::Validate() const {
                                                    "fmt.num_samples (", fmt.num_samples,
                                                    "), got ", max_samples));
   }
+  if (refine) {
+    if (absl::Status s = refine_options.Validate(); !s.ok()) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("fmt_pff.refine_options: ", s.message()));
+    }
+  }
   return absl::OkStatus();
 }
 
@@ -87,6 +94,17 @@ void FmtPff::DoSolve(const PlanningProblem& problem, const Termination& terminat
   SampleSet samples(problem, *goal_target);
   Rng rng(fmt.seed);
   double best = std::numeric_limits<double>::infinity();
+  // The lowest cost logged so far (tree or refined): the log stays strictly decreasing.
+  double logged = std::numeric_limits<double>::infinity();
+  const auto log = [&](double time_s, int64_t iteration, double cost) {
+    if (cost < logged) {
+      result->anytime.push_back({time_s, iteration, cost});
+      logged = cost;
+    }
+  };
+  const CollisionChecker& refine_checker =
+      options_.refine_checker != nullptr ? *options_.refine_checker : *problem.collision;
+  double refine_s = 0.0;  // all the refinements' wall time
   int64_t expansions = 0;
   int best_batch = -1, best_n = 0, batch = 0;
   PlannerResult last;  // the last batch's search (status and message when nothing solved)
@@ -120,9 +138,7 @@ void FmtPff::DoSolve(const PlanningProblem& problem, const Termination& terminat
     }
     if (b.solved()) {
       const double fmt_cost = b.tree.node(b.goal_node).cost;
-      if (fmt_cost < best) {
-        result->anytime.push_back({b.anytime.front().time_s, expansions, fmt_cost});
-      }
+      if (fmt_cost < best) log(b.anytime.front().time_s, expansions, fmt_cost);
       double cost = fmt_cost;
       // Deviation 2: the exact rewire pass, pruned by the best known cost.
       if (rewire) {
@@ -134,9 +150,7 @@ void FmtPff::DoSolve(const PlanningProblem& problem, const Termination& terminat
         b.stats.rewires += o.reparented;
         if (o.improved) {
           cost = o.cost;
-          if (cost < std::min(best, fmt_cost)) {
-            result->anytime.push_back({deadline.elapsed_s(), expansions, cost});
-          }
+          if (cost < std::min(best, fmt_cost)) log(deadline.elapsed_s(), expansions, cost);
         }
       }
       AddStats(b.stats, &result->stats);
@@ -148,6 +162,22 @@ void FmtPff::DoSolve(const PlanningProblem& problem, const Termination& terminat
         result->goal_node = b.goal_node;
         result->radius = r;
         result->samples.assign(samples.positions().begin() + 2, samples.positions().end());
+        if (options_.refine) {
+          int edges = 0;  // the solution's edges: the goal node's depth
+          for (int v = result->goal_node; v > 0; v = result->tree.node(v).parent) ++edges;
+          absl::StatusOr<RefinedPlan> refined = RefinePlan(
+              problem, refine_checker, result->tree.PathTo(result->goal_node), edges,
+              options_.refine_options);
+          // The tree's path passes CheckSolution (Solve() extracts the same):
+          // a refusal is a broken invariant.
+          KINOPLAN_CHECK(refined.ok()) << refined.status().message();
+          refine_s += refined->time_s;
+          log(deadline.elapsed_s(), expansions, refined->cost_after);
+          if (!result->refinement || refined->cost_after < result->refinement->cost_after) {
+            result->refinement = *std::move(refined);
+          }
+          result->refinement->time_s = refine_s;
+        }
       }
       last = PlannerResult();
       last.status = PlannerStatus::kSolved;

@@ -22,7 +22,11 @@
 //  - the best solution is kept; each improvement is logged in
 //    result.anytime (time on Solve()'s clock, iteration = FMT expansions
 //    summed over the batches so far, cost): the FMT solution of a batch when
-//    it beats the best so far, then the rewired one when it is lower still.
+//    it beats the best so far, then the rewired one when it is lower still;
+//  - with `refine`, the batch's (rewired) solution, when it is the new best,
+//    refined (RefinePlan); its refined cost logged when it is lower than
+//    every cost logged before, and the best refinement kept in
+//    result.refinement.
 // The result's tree, samples and radius are those of the batch of the best
 // solution (the last batch when none solved); stats add over all batches.
 //
@@ -68,9 +72,11 @@
 #include <string>
 
 #include "absl/status/status.h"
+#include "collision/collision_checker.h"
 #include "planning/fmt_star.h"
 #include "planning/planner.h"
 #include "planning/problem.h"
+#include "planning/refine.h"
 
 namespace kinoplan {
 
@@ -86,6 +92,18 @@ struct FmtPffOptions {
   double rewire_radius = 8.0;
   // Anytime batches stop before n would exceed this; >= fmt.num_samples.
   int max_samples = 1 << 22;
+  // Refine each new best solution (every batch whose solution beats the
+  // best so far) with planning/refine.h's RefinePlan; the best refinement
+  // goes to PlannerResult::refinement and each refined cost below the
+  // logged best to the anytime log. Not a deviation from Algorithm 1: the
+  // tree, its solution and the batches are those without refinement.
+  bool refine = false;
+  RefineOptions refine_options;
+  // The checker the refinement must pass (RefinePlan's `exact`), not owned;
+  // nullptr: problem.collision, the planner's own checker, whose margin
+  // (>= 0) makes it conservative: a trajectory that passes it passes the
+  // exact one. tools/plan_lib.cc's PlanAndRefine passes the exact checker.
+  const CollisionChecker* refine_checker = nullptr;
 
   absl::Status Validate() const;
 };

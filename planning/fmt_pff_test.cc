@@ -111,6 +111,74 @@ TEST_P(FmtPffTest, TimeLimitReturnsTheBestSoFar) {
   else EXPECT_EQ(r.status, PlannerStatus::kTimedOut) << r.message;
 }
 
+// With refine on, every new best is refined: the log (tree and refined
+// costs) is strictly decreasing and ends at the best refinement, which
+// passes the exact check and costs no more than the best tree solution; the
+// tree search itself is unchanged, and the same seed gives the same
+// refinement.
+TEST_P(FmtPffTest, RefinesEachNewBestSolution) {
+  auto s = Setup();
+  FmtPffOptions o = Options(250, 1);
+  o.max_samples = 1000;
+  const PlannerResult plain = FmtPff(o).Solve(s->problem(), Limit(1000));
+  o.refine = true;
+  o.refine_checker = &s->exact_checker();
+  const PlannerResult a = FmtPff(o).Solve(s->problem(), Limit(1000));
+  ASSERT_EQ(a.status, PlannerStatus::kSolved) << a.message;
+  ExpectSamePlan(plain, a);  // refinement changes nothing of the search
+  ASSERT_TRUE(a.refinement.has_value());
+  const RefinedPlan& f = *a.refinement;
+  EXPECT_TRUE(f.applied) << f.status;
+  EXPECT_LE(f.cost_after, a.cost);
+  EXPECT_LE(f.cost_after, f.cost_before);
+  EXPECT_TRUE(CheckSolution(s->problem(), s->exact_checker(), a.solution, a.cost).ok());
+  const absl::Status check =
+      CheckSolution(s->problem(), s->exact_checker(), f.trajectory, f.cost_after);
+  EXPECT_TRUE(check.ok()) << check;
+  ASSERT_FALSE(a.anytime.empty());
+  EXPECT_EQ(a.anytime.back().cost, f.cost_after);
+  // The tree's entries are the plain run's that beat every earlier refined cost.
+  for (const AnytimeEntry& e : plain.anytime) {
+    bool refined_below = false, logged = false;
+    for (const AnytimeEntry& g : a.anytime) {
+      if (g.cost == e.cost && g.iteration == e.iteration) logged = true;
+      if (!logged && g.cost <= e.cost) refined_below = true;
+    }
+    EXPECT_TRUE(logged || refined_below) << e.cost;
+  }
+  for (size_t i = 1; i < a.anytime.size(); ++i) {
+    EXPECT_LT(a.anytime[i].cost, a.anytime[i - 1].cost) << i;
+    EXPECT_GE(a.anytime[i].iteration, a.anytime[i - 1].iteration) << i;
+  }
+  const PlannerResult b = FmtPff(o).Solve(s->problem(), Limit(1000));
+  ExpectSamePlan(a, b);
+  ASSERT_TRUE(b.refinement.has_value());
+  EXPECT_EQ(b.refinement->cost_after, f.cost_after);
+  EXPECT_EQ(b.refinement->cost_before, f.cost_before);
+  ASSERT_EQ(b.refinement->trajectory.size(), f.trajectory.size());
+  for (int i = 0; i < f.trajectory.size(); ++i) {
+    EXPECT_EQ(b.refinement->trajectory.t[i], f.trajectory.t[i]);
+    EXPECT_EQ(b.refinement->trajectory.x[i], f.trajectory.x[i]);
+  }
+  ASSERT_EQ(a.anytime.size(), b.anytime.size());
+  for (size_t i = 0; i < a.anytime.size(); ++i) EXPECT_EQ(a.anytime[i].cost, b.anytime[i].cost);
+}
+
+// Without a checker the refinement uses the planner's own (with its
+// margin): conservative, so the result still passes the exact check.
+TEST_P(FmtPffTest, RefinementWithThePlannersCheckerPassesTheExactCheck) {
+  auto s = Setup();
+  FmtPffOptions o = Options(1000, 1);
+  o.refine = true;
+  const PlannerResult r = FmtPff(o).Solve(s->problem(), {});
+  ASSERT_EQ(r.status, PlannerStatus::kSolved) << r.message;
+  ASSERT_TRUE(r.refinement.has_value());
+  EXPECT_LE(r.refinement->cost_after, r.cost);
+  const absl::Status check = CheckSolution(s->problem(), s->exact_checker(),
+                                           r.refinement->trajectory, r.refinement->cost_after);
+  EXPECT_TRUE(check.ok()) << check;
+}
+
 INSTANTIATE_TEST_SUITE_P(Shipped, FmtPffTest, testing::Values("di_forest", "di_walls"));
 
 TEST(FmtPffOptions, BadOptionsNameTheField) {
@@ -126,6 +194,10 @@ TEST(FmtPffOptions, BadOptionsNameTheField) {
   o = FmtPffOptions{};
   o.fmt = FmtStarOptions::Full();
   EXPECT_NE(o.Validate().message().find("sample_space"), std::string::npos);
+  o = FmtPffOptions{};
+  o.refine = true;
+  o.refine_options.retries = -1;
+  EXPECT_NE(o.Validate().message().find("fmt_pff.refine_options"), std::string::npos);
   EXPECT_TRUE(FmtPffOptions{}.Validate().ok());
 }
 

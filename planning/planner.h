@@ -31,6 +31,7 @@
 #include <chrono>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,7 @@
 #include "absl/status/status.h"
 #include "dynamics/trajectory.h"
 #include "planning/problem.h"
+#include "planning/refined_plan.h"
 #include "planning/tree.h"
 
 namespace kinoplan {
@@ -97,6 +99,16 @@ struct PlannerResult {
   double radius = 0.0;           // connection radius (Kino-RRT*: the last one used)
   std::vector<AnytimeEntry> anytime;
   PlannerStats stats;
+  // Set only by a planner that refines its solutions inside Solve()
+  // (fmt_pff with FmtPffOptions::refine): the best verified refinement
+  // (planning/refine.h) of the solutions it found, which may come from an
+  // earlier solution than `solution` (a refined cost is not monotone in the
+  // cost refined from). `solution`/`cost` stay the tree's path; the anytime
+  // log then also holds the refined costs, so its last cost is
+  // min(cost, refinement->cost_after). refinement->cost_before is the cost
+  // of the solution it refined, time_s the wall time of ALL the
+  // refinements of this Solve() (also inside stats.total_s).
+  std::optional<RefinedPlan> refinement;
 
   bool solved() const { return status == PlannerStatus::kSolved; }
 };

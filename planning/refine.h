@@ -37,6 +37,7 @@
 #include "collision/collision_checker.h"
 #include "dynamics/trajectory.h"
 #include "planning/problem.h"
+#include "planning/refined_plan.h"
 #include "planning/solution_check.h"
 #include "steering/trajectory_refiner.h"
 
@@ -50,18 +51,7 @@ struct RefineOptions {
   absl::Status Validate() const;
 };
 
-struct RefinedPlan {
-  bool applied = false;      // trajectory is the refined one
-  std::string status;        // "refined", or why the plan was kept
-  double cost_before = 0.0;  // TrajectoryCost of the plan
-  double cost_after = 0.0;   // of `trajectory` (== cost_before when not applied)
-  double time_s = 0.0;       // wall time of the whole call
-  int intervals = 0;         // N of the accepted (else the last) attempt
-  int iterations = 0;        // Ipopt iterations, all attempts and rounds
-  int attempts = 0;          // refinement attempts made
-  int rounds = 0;            // Ipopt solves, all attempts
-  Trajectory trajectory;     // the refined trajectory, or the plan unchanged
-};
+// RefinedPlan: planning/refined_plan.h.
 
 // InvalidArgument for bad options or a bad plan (naming what is wrong);
 // otherwise a RefinedPlan (see above).

@@ -144,6 +144,7 @@ cc_library(
     deps = [
         "//collision:scenario",
         "//learning:car_model",
+        "//planning:fmt_pff",
         "//planning:planner",
         "//planning:planner_registry",
         "//planning:refine",

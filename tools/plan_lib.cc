@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "absl/strings/str_cat.h"
+#include "planning/fmt_pff.h"
 #include "planning/planner.h"
 #include "learning/car_model.h"
 
@@ -80,6 +81,15 @@ nlohmann::json TrajectoryJson(const Trajectory& traj) {
 absl::StatusOr<PlanOutcome> PlanAndRefine(const PlanningSetup& setup, Planner& planner,
                                           const Termination& termination, bool refine) {
   PlanOutcome out;
+  // fmt_pff refines each new best solution itself, against the exact checker.
+  if (const FmtPff* fmt_pff = dynamic_cast<const FmtPff*>(&planner); refine && fmt_pff) {
+    FmtPffOptions o = fmt_pff->options();
+    o.refine = true;
+    o.refine_checker = &setup.exact_checker();
+    out.result = FmtPff(o).Solve(setup.problem(), termination);
+    if (out.result.refinement) out.refinement = *out.result.refinement;
+    return out;  // refine_s stays 0: the refinements are inside the planning time
+  }
   out.result = planner.Solve(setup.problem(), termination);
   if (!refine || !out.result.solved()) return out;
   int edges = 0;  // the solution's edges: the goal node's depth

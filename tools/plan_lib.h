@@ -64,7 +64,10 @@ absl::StatusOr<std::unique_ptr<PlanningSetup>> MakeToolSetup(const Scenario& sce
 struct PlanOutcome {
   PlannerResult result;                   // the planner's raw output
   std::optional<RefinedPlan> refinement;  // set when refinement ran
-  double refine_s = 0.0;                  // wall time of the refinement
+  // Wall time of the refinement after planning; 0 for fmt_pff, which
+  // refines inside Solve() (the time is in result.stats.total_s and in
+  // refinement->time_s).
+  double refine_s = 0.0;
 
   // The trajectory handed to the user and its true cost: the refined one
   // when refinement was applied, else the planner's.
@@ -79,7 +82,11 @@ struct PlanOutcome {
 };
 
 // Solves `setup`'s problem with `planner`, then refines the solution when
-// `refine` (and the planner solved). InvalidArgument only for a refinement
+// `refine` (and the planner solved). fmt_pff (planning/fmt_pff.h) instead
+// runs with FmtPffOptions::refine on and the setup's exact checker: it
+// refines every new best solution (each anytime batch that improves) and
+// `refinement` is its best one (PlannerResult::refinement); result.solution
+// stays the planner's tree path. InvalidArgument only for a refinement
 // input the planner should never produce (a bug: the tools report it).
 absl::StatusOr<PlanOutcome> PlanAndRefine(const PlanningSetup& setup, Planner& planner,
                                           const Termination& termination, bool refine);
