@@ -87,8 +87,12 @@ absl::StatusOr<PlanOutcome> PlanAndRefine(const PlanningSetup& setup, Planner& p
     o.refine = true;
     o.refine_checker = &setup.exact_checker();
     out.result = FmtPff(o).Solve(setup.problem(), termination);
-    if (out.result.refinement) out.refinement = *out.result.refinement;
-    return out;  // refine_s stays 0: the refinements are inside the planning time
+    out.refined_in_planner = true;
+    if (out.result.refinement) {
+      out.refinement = *out.result.refinement;
+      out.refine_s = out.refinement->time_s;
+    }
+    return out;
   }
   out.result = planner.Solve(setup.problem(), termination);
   if (!refine || !out.result.solved()) return out;

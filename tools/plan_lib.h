@@ -64,10 +64,10 @@ absl::StatusOr<std::unique_ptr<PlanningSetup>> MakeToolSetup(const Scenario& sce
 struct PlanOutcome {
   PlannerResult result;                   // the planner's raw output
   std::optional<RefinedPlan> refinement;  // set when refinement ran
-  // Wall time of the refinement after planning; 0 for fmt_pff, which
-  // refines inside Solve() (the time is in result.stats.total_s and in
-  // refinement->time_s).
-  double refine_s = 0.0;
+  double refine_s = 0.0;                  // wall time of the refinement(s)
+  // fmt_pff refined inside Solve(): refine_s (all its refinements) is then
+  // already part of result.stats.total_s.
+  bool refined_in_planner = false;
 
   // The trajectory handed to the user and its true cost: the refined one
   // when refinement was applied, else the planner's.
@@ -78,7 +78,7 @@ struct PlanOutcome {
     return refinement && refinement->applied ? refinement->cost_after : result.cost;
   }
   // Planning plus refinement.
-  double total_s() const { return result.stats.total_s + refine_s; }
+  double total_s() const { return result.stats.total_s + (refined_in_planner ? 0.0 : refine_s); }
 };
 
 // Solves `setup`'s problem with `planner`, then refines the solution when
