@@ -43,7 +43,7 @@ class Search {
  public:
   Search(const PlanningProblem& problem, const ConnectTarget& goal, double radius,
          double cost_bound, const internal::Deadline& deadline, Connector* connect,
-         PlannerStats* stats, Tree* tree, int goal_node)
+         PlannerStats* stats, Tree* tree, int goal_node, bool path_only)
       : problem_(problem),
         goal_(goal),
         radius_(radius),
@@ -56,7 +56,12 @@ class Search {
         h_(tree->size(), 0.0),
         g_(tree->size(), kInf),
         settled_(tree->size(), 0),
-        arrival_(tree->size()) {}
+        allowed_(tree->size(), path_only ? 0 : 1),
+        arrival_(tree->size()) {
+    if (path_only) {
+      for (int v = goal_node; v >= 0; v = tree->node(v).parent) allowed_[v] = 1;
+    }
+  }
 
   ExactRewireOutcome Run() {
     ExactRewireOutcome out;
@@ -74,7 +79,7 @@ class Search {
     }
     h_[goal_node_] = 0.0;
     for (int i = 0; i < n; ++i) {
-      if (i != goal_node_) index_.Insert(i, tree_.node(i).position);
+      if (i != goal_node_ && allowed_[i]) index_.Insert(i, tree_.node(i).position);
     }
     Settle(0, 0.0, Arrival{});
     Edge edge;
@@ -139,7 +144,7 @@ class Search {
     if (u == goal_node_) return;
     const TreeNode& node = tree_.node(u);
     for (int c : node.children) {
-      if (!settled_[c]) Push(g + tree_.node(c).edge.cost, u, c, Kind::kTree);
+      if (!settled_[c] && allowed_[c]) Push(g + tree_.node(c).edge.cost, u, c, Kind::kTree);
     }
     index_.Radius(node.position, radius_, &near_);
     for (int w : near_) {
@@ -179,6 +184,7 @@ class Search {
   CountedNeighborIndex index_;
   std::vector<double> h_, g_;
   std::vector<char> settled_;
+  std::vector<char> allowed_;  // nodes in the graph (path_only: the solution path's)
   std::vector<Arrival> arrival_;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap_;
   std::vector<Edge> pool_;
@@ -190,13 +196,15 @@ class Search {
 ExactRewireOutcome ExactRewire(const PlanningProblem& problem, const ConnectTarget& goal,
                                double radius, double cost_bound,
                                const internal::Deadline& deadline, Connector* connect,
-                               PlannerStats* stats, Tree* tree, int goal_node) {
+                               PlannerStats* stats, Tree* tree, int goal_node,
+                               bool path_only) {
   KINOPLAN_CHECK(problem.steering->supports_full()) << "the exact rewire needs SteerFull";
   KINOPLAN_CHECK(radius > 0);
   KINOPLAN_CHECK(goal.goal);
   KINOPLAN_CHECK(goal_node > 0 && goal_node < tree->size());
   KINOPLAN_CHECK(tree->node(goal_node).children.empty()) << "the goal must be a leaf";
-  return Search(problem, goal, radius, cost_bound, deadline, connect, stats, tree, goal_node)
+  return Search(problem, goal, radius, cost_bound, deadline, connect, stats, tree, goal_node,
+                path_only)
       .Run();
 }
 

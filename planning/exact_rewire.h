@@ -56,10 +56,13 @@ struct ExactRewireOutcome {
 // `goal` is the goal's connect target (goal = true); `goal_node` a leaf of
 // `tree` reached through the tree; radius > 0; problem.steering must
 // supports_full(). `connect` counts into `stats` (the same stats).
+// path_only: the graph's nodes are only those of the tree's root -> goal
+// path (a shortcut pass over the solution: far cheaper, never worse).
 ExactRewireOutcome ExactRewire(const PlanningProblem& problem, const ConnectTarget& goal,
                                double radius, double cost_bound,
                                const internal::Deadline& deadline, Connector* connect,
-                               PlannerStats* stats, Tree* tree, int goal_node);
+                               PlannerStats* stats, Tree* tree, int goal_node,
+                               bool path_only = false);
 
 }  // namespace kinoplan
 

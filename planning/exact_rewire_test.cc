@@ -36,7 +36,8 @@ struct Rewired {
   PlannerResult result;
 };
 
-Rewired Rewire(const PlanningSetup& s, PlannerResult r, double bound_factor) {
+Rewired Rewire(const PlanningSetup& s, PlannerResult r, double bound_factor,
+               bool path_only = false) {
   const PlanningProblem& problem = s.problem();
   Rewired out;
   out.before = r.tree.node(r.goal_node).cost;
@@ -45,7 +46,7 @@ Rewired Rewire(const PlanningSetup& s, PlannerResult r, double bound_factor) {
   const internal::Deadline deadline(kNoLimit);
   out.outcome = ExactRewire(problem, goal_set.Target(SampleSet::kGoal), 8.0,
                             out.before * bound_factor, deadline, &connect, &r.stats, &r.tree,
-                            r.goal_node);
+                            r.goal_node, path_only);
   out.result = std::move(r);
   return out;
 }
@@ -84,6 +85,26 @@ TEST_P(ExactRewireTest, NeverCostlierEveryEdgeValidSolutionChecked) {
     EXPECT_EQ(w.outcome.improved, w.outcome.cost < w.before);
     EXPECT_GT(w.outcome.settled, 0);
     ExpectValidTreeAndPath(*s, w.result);
+  }
+}
+
+// The path-only pass: never costlier than the tree, valid, and never below
+// the full pass (its graph is a subgraph of the full one); it settles
+// only path nodes, so far fewer.
+TEST_P(ExactRewireTest, PathOnlyBetweenTheTreeAndTheFullPass) {
+  auto s = LoadPlanningSetup("data/scenarios/" + GetParam() + ".json", {}).value();
+  for (uint64_t seed : {1, 2}) {
+    PlannerResult r = PaperTree(s->problem(), 500, seed);
+    ASSERT_TRUE(r.solved()) << r.message;
+    const int path_nodes = static_cast<int>(r.tree.PathNodes(r.goal_node).size());
+    const Rewired full = Rewire(*s, r, 1 + 1e-9);
+    const Rewired path = Rewire(*s, std::move(r), 1 + 1e-9, /*path_only=*/true);
+    EXPECT_FALSE(path.outcome.timed_out);
+    EXPECT_LE(path.outcome.cost, path.before);
+    EXPECT_GE(path.outcome.cost, full.outcome.cost * (1 - 1e-9));
+    EXPECT_LE(path.outcome.settled, path_nodes);
+    EXPECT_EQ(path.outcome.cost, path.result.tree.node(path.result.goal_node).cost);
+    ExpectValidTreeAndPath(*s, path.result);
   }
 }
 

@@ -143,15 +143,24 @@ void FmtPff::DoSolve(const PlanningProblem& problem, const Termination& terminat
       // Deviation 2: the exact rewire pass, pruned by the best known cost.
       if (rewire) {
         Connector connect(problem, fmt.steer_tolerance, fmt.collision_resolution_s, &b.stats);
+        if (batches && batch == 0 && options_.path_rewire_first) {
+          const ExactRewireOutcome p =
+              ExactRewire(problem, samples.Target(SampleSet::kGoal), options_.rewire_radius,
+                          std::min(best, fmt_cost) * (1 + 1e-9), deadline, &connect, &b.stats,
+                          &b.tree, b.goal_node, /*path_only=*/true);
+          b.stats.rewires += p.reparented;
+          if (p.improved && p.cost < std::min(best, fmt_cost)) {
+            log(deadline.elapsed_s(), expansions, p.cost);
+          }
+        }
+        const double before_full = b.tree.node(b.goal_node).cost;
         const ExactRewireOutcome o =
             ExactRewire(problem, samples.Target(SampleSet::kGoal), options_.rewire_radius,
-                        std::min(best, fmt_cost) * (1 + 1e-9), deadline, &connect, &b.stats,
+                        std::min(best, before_full) * (1 + 1e-9), deadline, &connect, &b.stats,
                         &b.tree, b.goal_node);
         b.stats.rewires += o.reparented;
-        if (o.improved) {
-          cost = o.cost;
-          if (cost < std::min(best, fmt_cost)) log(deadline.elapsed_s(), expansions, cost);
-        }
+        cost = b.tree.node(b.goal_node).cost;
+        if (o.improved && cost < std::min(best, fmt_cost)) log(deadline.elapsed_s(), expansions, cost);
       }
       AddStats(b.stats, &result->stats);
       if (cost < best) {

@@ -18,11 +18,13 @@
 //    goal connection: tree T_b;
 //  - with an exact TPBVP (steering.supports_full()), the exact rewire pass
 //    (deviation 2, planning/exact_rewire.h) on T_b, pruned with the best cost
-//    known over all batches;
+//    known over all batches (batch 0 under a time limit: a path-only pass
+//    first, deviation 4);
 //  - the best solution is kept; each improvement is logged in
 //    result.anytime (time on Solve()'s clock, iteration = FMT expansions
 //    summed over the batches so far, cost): the FMT solution of a batch when
-//    it beats the best so far, then the rewired one when it is lower still;
+//    it beats the best so far, then the rewired ones (path-only, full) when
+//    lower still;
 //  - with `refine`, the batch's (rewired) solution, when it is the new best,
 //    refined (RefinePlan); its refined cost logged when it is lower than
 //    every cost logged before, and the best refinement kept in
@@ -66,6 +68,26 @@
 //   tree and neighbour lists (r changes with n; FMT's order is no prefix);
 //   reusing earlier trees' states in the rewire graph was measured (di_walls
 //   24.99 -> 24.94 at 1.3-2.6x the rewire time) and not adopted.
+// Deviation from Algorithm 1 (4), path rewire first (only with a time limit
+//   and deviation 2, first batch only; path_rewire_first): before the full
+//   rewire pass of batch 0, the same pass restricted to the nodes of T_0's
+//   solution path (ExactRewire path_only: TPBVP shortcuts and goal edges
+//   along the path), its solution logged. Why: the full pass on di_walls
+//   takes ~20-30 ms, and until it ends the log holds Algorithm 1's
+//   unrewired solution, which lost to Kino-RRT* at the earliest points; the
+//   path pass settles only the path's nodes. Never worse (its graph is a
+//   subgraph of the full one, tested), and the full pass follows. Measured
+//   (compare --scenario=di_walls --radius=4 --seeds=10 --time_limit=2,
+//   fmt_pff vs kino_rrt_star, both binaries back to back): compare's claim
+//   fails at 5 of its 10 points without, 1 with (0.999, at 0.06 s); Kino-RRT*
+//   / fmt_pff median at 0.011 / 0.016 / 0.022 / 0.03 / 0.042 s: 0.97 / 0.99
+//   / 0.95 / 0.93 / 0.93 without, 1.10 / 1.06 / 1.02 / 1.01 / 1.00 with;
+//   from 0.15 s on both within 1 % of each other. di_forest r = 4: the claim
+//   holds with and without; fmt_pff's median reaches 13.58 at 0.10 s with,
+//   0.29 s without. Also measured and rejected: a first batch of 125
+//   (samples_list=125,...): worse at every point up to 0.15 s (Kino-RRT* /
+//   fmt_pff 0.91-0.98 from 0.003 to 0.042 s; the 125-sample solutions are
+//   costly). Fixed-n runs (no time limit) are unchanged.
 #ifndef KINOPLAN_PLANNING_FMT_PFF_H_
 #define KINOPLAN_PLANNING_FMT_PFF_H_
 
@@ -90,6 +112,9 @@ struct FmtPffOptions {
   bool exact_rewire = true;
   // TPBVP edges of the rewire pass between nodes within this distance; > 0.
   double rewire_radius = 8.0;
+  // Under a time limit, a path-only exact rewire (exact_rewire.h's
+  // path_only) before the full one, its solution logged (deviation 4).
+  bool path_rewire_first = true;
   // Anytime batches stop before n would exceed this; >= fmt.num_samples.
   int max_samples = 1 << 22;
   // Refine each new best solution (every batch whose solution beats the
