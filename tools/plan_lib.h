@@ -66,7 +66,10 @@ absl::StatusOr<std::unique_ptr<PlanningSetup>> MakeToolSetup(const Scenario& sce
 struct PlanOutcome {
   PlannerResult result;                   // the planner's raw output
   std::optional<RefinedPlan> refinement;  // set when refinement ran
-  double refine_s = 0.0;                  // wall time of the refinement
+  double refine_s = 0.0;                  // wall time of the refinement(s)
+  // fmt_pff refined inside Solve(): refine_s (all its refinements) is then
+  // already part of result.stats.total_s.
+  bool refined_in_planner = false;
 
   // The trajectory handed to the user and its true cost: the refined one
   // when refinement was applied, else the planner's.
@@ -77,11 +80,15 @@ struct PlanOutcome {
     return refinement && refinement->applied ? refinement->cost_after : result.cost;
   }
   // Planning plus refinement.
-  double total_s() const { return result.stats.total_s + refine_s; }
+  double total_s() const { return result.stats.total_s + (refined_in_planner ? 0.0 : refine_s); }
 };
 
 // Solves `setup`'s problem with `planner`, then refines the solution when
-// `refine` (and the planner solved). InvalidArgument only for a refinement
+// `refine` (and the planner solved). fmt_pff (planning/fmt_pff.h) instead
+// runs with FmtPffOptions::refine on and the setup's exact checker: it
+// refines every new best solution (each anytime batch that improves) and
+// `refinement` is its best one (PlannerResult::refinement); result.solution
+// stays the planner's tree path. InvalidArgument only for a refinement
 // input the planner should never produce (a bug: the tools report it).
 absl::StatusOr<PlanOutcome> PlanAndRefine(const PlanningSetup& setup, Planner& planner,
                                           const Termination& termination, bool refine);
