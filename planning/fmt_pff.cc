@@ -75,6 +75,197 @@ absl::Status FmtPff::ValidateFor(const PlanningProblem& problem) const {
   return FmtStar(options_.fmt).CheckApplicable(problem);
 }
 
+namespace {
+
+// One Solve() of fmt_pff: batches of Algorithm 1 (FmtSearch) on the first n
+// samples of one stream, each followed by the exact rewire pass, the best
+// kept (and refined) across batches. The steps mirror the header's list of
+// deviations.
+class PffBatches {
+ public:
+  PffBatches(const FmtPffOptions& options, const PlanningProblem& problem,
+             const Termination& termination, const internal::Deadline& deadline,
+             const Eigen::Vector2d& goal_target, PlannerResult* result)
+      : o_(options),
+        fmt_(options.fmt),
+        problem_(problem),
+        deadline_(deadline),
+        result_(result),
+        rule_(*problem.collision, fmt_.radius, fmt_.radius_eta,
+              std::min(fmt_.max_radius, problem.max_radius), fmt_.free_area_draws),
+        cap_and_diagonal_(std::min(std::min(fmt_.max_radius, problem.max_radius),
+                                   (problem.collision->workspace_max() -
+                                    problem.collision->workspace_min())
+                                       .norm())),
+        batches_(std::isfinite(termination.time_limit_s)),
+        rewire_(options.exact_rewire && problem.steering->supports_full()),
+        refine_checker_(options.refine_checker != nullptr ? *options.refine_checker
+                                                          : *problem.collision),
+        samples_(problem, goal_target),
+        rng_(fmt_.seed) {}
+
+  void Run() {
+    for (int n = fmt_.num_samples;; ++batch_) {
+      if (!DrawBatch(n)) break;
+      result_->stats.samples = n;
+      const double r = BatchRadius(n);
+      PlannerResult b;  // Algorithm 1 to the first goal connection
+      b.radius = r;
+      {
+        FmtSearch search(fmt_, problem_, samples_, r, deadline_, &b);
+        search.Run();
+        expansions_ += search.expansions();
+      }
+      if (b.solved()) {
+        const double cost = RewireBatch(&b);
+        AddStats(b.stats, &result_->stats);
+        if (cost < best_) KeepBest(&b, n, r, cost);
+        last_ = PlannerResult();
+        last_.status = PlannerStatus::kSolved;
+      } else {
+        AddStats(b.stats, &result_->stats);
+        if (best_batch_ < 0) KeepTree(&b, r);
+        last_.status = b.status;
+        last_.message = b.message;
+      }
+      if (!batches_ || deadline_.Expired() || last_.status == PlannerStatus::kTimedOut) break;
+      if (n > o_.max_samples / 2) break;
+      n *= 2;
+    }
+    Finish();
+  }
+
+ private:
+  // The first n draws of the stream: adds the ones this batch is missing.
+  // False (and last_ says why) when sampling stopped.
+  bool DrawBatch(int n) {
+    int drawn = 0;
+    const int missing = n - (samples_.size() - 2);
+    const DrawOutcome drew = DrawSamples(problem_, /*full_states=*/false, missing, &rng_,
+                                         deadline_, &samples_, &drawn);
+    if (drew == DrawOutcome::kDone) return true;
+    last_ = PlannerResult();
+    last_.status =
+        drew == DrawOutcome::kTimedOut ? PlannerStatus::kTimedOut : PlannerStatus::kNoSolution;
+    last_.message = drew == DrawOutcome::kTimedOut
+                        ? absl::StrFormat("time limit %.3g s reached while sampling (%d of %d)",
+                                          deadline_.limit_s(), samples_.size() - 2, n)
+                        : "could not sample a free position: the workspace is (almost) full";
+    return false;
+  }
+
+  // Deviation 1: the floor under the default rule.
+  double BatchRadius(int n) const {
+    double r = rule_.Radius(n);
+    if (fmt_.radius == 0.0) r = std::min(std::max(r, o_.radius_floor), cap_and_diagonal_);
+    return r;
+  }
+
+  // Logs Algorithm 1's solution, then deviations 2 and 4: the exact rewire
+  // pass (path-only first in batch 0 under a time limit), pruned by the best
+  // known cost. Returns the batch's cost.
+  double RewireBatch(PlannerResult* b) {
+    const double fmt_cost = b->tree.node(b->goal_node).cost;
+    if (fmt_cost < best_) Log(b->anytime.front().time_s, fmt_cost);
+    if (!rewire_) return fmt_cost;
+    Connector connect(problem_, fmt_.steer_tolerance, fmt_.collision_resolution_s, &b->stats);
+    if (batches_ && batch_ == 0 && o_.path_rewire_first) {
+      const ExactRewireOutcome p =
+          ExactRewire(problem_, samples_.Target(SampleSet::kGoal), o_.rewire_radius,
+                      std::min(best_, fmt_cost) * (1 + 1e-9), deadline_, &connect, &b->stats,
+                      &b->tree, b->goal_node, /*path_only=*/true);
+      b->stats.rewires += p.reparented;
+      if (p.improved && p.cost < std::min(best_, fmt_cost)) Log(deadline_.elapsed_s(), p.cost);
+    }
+    const double before_full = b->tree.node(b->goal_node).cost;
+    const ExactRewireOutcome o =
+        ExactRewire(problem_, samples_.Target(SampleSet::kGoal), o_.rewire_radius,
+                    std::min(best_, before_full) * (1 + 1e-9), deadline_, &connect, &b->stats,
+                    &b->tree, b->goal_node);
+    b->stats.rewires += o.reparented;
+    const double cost = b->tree.node(b->goal_node).cost;
+    if (o.improved && cost < std::min(best_, fmt_cost)) Log(deadline_.elapsed_s(), cost);
+    return cost;
+  }
+
+  // Deviation 3 (anytime): the batch's solution is the best so far.
+  void KeepBest(PlannerResult* b, int n, double r, double cost) {
+    best_ = cost;
+    best_batch_ = batch_;
+    best_n_ = n;
+    result_->goal_node = b->goal_node;
+    KeepTree(b, r);
+    if (o_.refine) RefineBest();
+  }
+
+  void KeepTree(PlannerResult* b, double r) {
+    result_->tree = std::move(b->tree);
+    result_->radius = r;
+    result_->samples.assign(samples_.positions().begin() + 2, samples_.positions().end());
+  }
+
+  // The new best solution refined (planning/refine.h); the best refinement
+  // is kept in result->refinement.
+  void RefineBest() {
+    int edges = 0;  // the solution's edges: the goal node's depth
+    for (int v = result_->goal_node; v > 0; v = result_->tree.node(v).parent) ++edges;
+    absl::StatusOr<RefinedPlan> refined =
+        RefinePlan(problem_, refine_checker_, result_->tree.PathTo(result_->goal_node), edges,
+                   o_.refine_options);
+    // The tree's path passes CheckSolution (Solve() extracts the same): a
+    // refusal is a broken invariant.
+    KINOPLAN_CHECK(refined.ok()) << refined.status().message();
+    refine_s_ += refined->time_s;
+    Log(deadline_.elapsed_s(), refined->cost_after);
+    if (!result_->refinement || refined->cost_after < result_->refinement->cost_after) {
+      result_->refinement = *std::move(refined);
+    }
+    result_->refinement->time_s = refine_s_;
+  }
+
+  // The log stays strictly decreasing (tree and refined costs alike).
+  void Log(double time_s, double cost) {
+    if (cost < logged_) {
+      result_->anytime.push_back({time_s, expansions_, cost});
+      logged_ = cost;
+    }
+  }
+
+  void Finish() {
+    if (best_batch_ >= 0) {
+      result_->status = PlannerStatus::kSolved;
+      result_->message = absl::StrFormat(
+          "solved: cost %.6g, %d nodes, batch %d of %d (n = %d), %d expansions, r = %.4g", best_,
+          result_->tree.size(), best_batch_ + 1, batch_ + 1, best_n_, expansions_,
+          result_->radius);
+      return;
+    }
+    result_->status = last_.status;
+    result_->message = last_.message;
+  }
+
+  const FmtPffOptions& o_;
+  const FmtStarOptions& fmt_;
+  const PlanningProblem& problem_;
+  const internal::Deadline& deadline_;
+  PlannerResult* result_;
+  const ConnectionRadiusRule rule_;
+  const double cap_and_diagonal_;
+  const bool batches_;
+  const bool rewire_;
+  const CollisionChecker& refine_checker_;
+  SampleSet samples_;
+  Rng rng_;
+  double best_ = std::numeric_limits<double>::infinity();
+  double logged_ = std::numeric_limits<double>::infinity();  // lowest cost logged
+  double refine_s_ = 0.0;  // all the refinements' wall time
+  int64_t expansions_ = 0;
+  int best_batch_ = -1, best_n_ = 0, batch_ = 0;
+  PlannerResult last_;  // the last batch's search (status and message when nothing solved)
+};
+
+}  // namespace
+
 void FmtPff::DoSolve(const PlanningProblem& problem, const Termination& termination,
                      const internal::Deadline& deadline, PlannerResult* result) {
   const std::optional<Eigen::Vector2d> goal_target = GoalTarget(problem);
@@ -83,136 +274,7 @@ void FmtPff::DoSolve(const PlanningProblem& problem, const Termination& terminat
     result->message = "no free position within the goal tolerance (goal_region.h)";
     return;
   }
-  const FmtStarOptions& fmt = options_.fmt;
-  const double cap = std::min(fmt.max_radius, problem.max_radius);
-  const ConnectionRadiusRule rule(*problem.collision, fmt.radius, fmt.radius_eta, cap,
-                                  fmt.free_area_draws);
-  const double cap_and_diagonal =
-      std::min(cap, (problem.collision->workspace_max() - problem.collision->workspace_min()).norm());
-  const bool batches = std::isfinite(termination.time_limit_s);
-  const bool rewire = options_.exact_rewire && problem.steering->supports_full();
-  SampleSet samples(problem, *goal_target);
-  Rng rng(fmt.seed);
-  double best = std::numeric_limits<double>::infinity();
-  // The lowest cost logged so far (tree or refined): the log stays strictly decreasing.
-  double logged = std::numeric_limits<double>::infinity();
-  const auto log = [&](double time_s, int64_t iteration, double cost) {
-    if (cost < logged) {
-      result->anytime.push_back({time_s, iteration, cost});
-      logged = cost;
-    }
-  };
-  const CollisionChecker& refine_checker =
-      options_.refine_checker != nullptr ? *options_.refine_checker : *problem.collision;
-  double refine_s = 0.0;  // all the refinements' wall time
-  int64_t expansions = 0;
-  int best_batch = -1, best_n = 0, batch = 0;
-  PlannerResult last;  // the last batch's search (status and message when nothing solved)
-  for (int n = fmt.num_samples;; ++batch) {
-    // The first n draws of the stream: add the ones this batch is missing.
-    int drawn = 0;
-    const int missing = n - (samples.size() - 2);
-    const DrawOutcome drew = DrawSamples(problem, /*full_states=*/false, missing, &rng, deadline,
-                                         &samples, &drawn);
-    if (drew != DrawOutcome::kDone) {
-      last = PlannerResult();
-      last.status = drew == DrawOutcome::kTimedOut ? PlannerStatus::kTimedOut
-                                                   : PlannerStatus::kNoSolution;
-      last.message = drew == DrawOutcome::kTimedOut
-                         ? absl::StrFormat("time limit %.3g s reached while sampling (%d of %d)",
-                                           deadline.limit_s(), samples.size() - 2, n)
-                         : "could not sample a free position: the workspace is (almost) full";
-      break;
-    }
-    result->stats.samples = n;
-    // Deviation 1: the floor under the default rule.
-    double r = rule.Radius(n);
-    if (fmt.radius == 0.0) r = std::min(std::max(r, options_.radius_floor), cap_and_diagonal);
-    // Algorithm 1 to the first goal connection.
-    PlannerResult b;
-    b.radius = r;
-    {
-      FmtSearch search(fmt, problem, samples, r, deadline, &b);
-      search.Run();
-      expansions += search.expansions();
-    }
-    if (b.solved()) {
-      const double fmt_cost = b.tree.node(b.goal_node).cost;
-      if (fmt_cost < best) log(b.anytime.front().time_s, expansions, fmt_cost);
-      double cost = fmt_cost;
-      // Deviation 2: the exact rewire pass, pruned by the best known cost.
-      if (rewire) {
-        Connector connect(problem, fmt.steer_tolerance, fmt.collision_resolution_s, &b.stats);
-        if (batches && batch == 0 && options_.path_rewire_first) {
-          const ExactRewireOutcome p =
-              ExactRewire(problem, samples.Target(SampleSet::kGoal), options_.rewire_radius,
-                          std::min(best, fmt_cost) * (1 + 1e-9), deadline, &connect, &b.stats,
-                          &b.tree, b.goal_node, /*path_only=*/true);
-          b.stats.rewires += p.reparented;
-          if (p.improved && p.cost < std::min(best, fmt_cost)) {
-            log(deadline.elapsed_s(), expansions, p.cost);
-          }
-        }
-        const double before_full = b.tree.node(b.goal_node).cost;
-        const ExactRewireOutcome o =
-            ExactRewire(problem, samples.Target(SampleSet::kGoal), options_.rewire_radius,
-                        std::min(best, before_full) * (1 + 1e-9), deadline, &connect, &b.stats,
-                        &b.tree, b.goal_node);
-        b.stats.rewires += o.reparented;
-        cost = b.tree.node(b.goal_node).cost;
-        if (o.improved && cost < std::min(best, fmt_cost)) log(deadline.elapsed_s(), expansions, cost);
-      }
-      AddStats(b.stats, &result->stats);
-      if (cost < best) {
-        best = cost;
-        best_batch = batch;
-        best_n = n;
-        result->tree = std::move(b.tree);
-        result->goal_node = b.goal_node;
-        result->radius = r;
-        result->samples.assign(samples.positions().begin() + 2, samples.positions().end());
-        if (options_.refine) {
-          int edges = 0;  // the solution's edges: the goal node's depth
-          for (int v = result->goal_node; v > 0; v = result->tree.node(v).parent) ++edges;
-          absl::StatusOr<RefinedPlan> refined = RefinePlan(
-              problem, refine_checker, result->tree.PathTo(result->goal_node), edges,
-              options_.refine_options);
-          // The tree's path passes CheckSolution (Solve() extracts the same):
-          // a refusal is a broken invariant.
-          KINOPLAN_CHECK(refined.ok()) << refined.status().message();
-          refine_s += refined->time_s;
-          log(deadline.elapsed_s(), expansions, refined->cost_after);
-          if (!result->refinement || refined->cost_after < result->refinement->cost_after) {
-            result->refinement = *std::move(refined);
-          }
-          result->refinement->time_s = refine_s;
-        }
-      }
-      last = PlannerResult();
-      last.status = PlannerStatus::kSolved;
-    } else {
-      AddStats(b.stats, &result->stats);
-      if (best_batch < 0) {
-        result->tree = std::move(b.tree);
-        result->radius = r;
-        result->samples.assign(samples.positions().begin() + 2, samples.positions().end());
-      }
-      last.status = b.status;
-      last.message = b.message;
-    }
-    if (!batches || deadline.Expired() || last.status == PlannerStatus::kTimedOut) break;
-    if (n > options_.max_samples / 2) break;
-    n *= 2;
-  }
-  if (best_batch >= 0) {
-    result->status = PlannerStatus::kSolved;
-    result->message = absl::StrFormat(
-        "solved: cost %.6g, %d nodes, batch %d of %d (n = %d), %d expansions, r = %.4g", best,
-        result->tree.size(), best_batch + 1, batch + 1, best_n, expansions, result->radius);
-    return;
-  }
-  result->status = last.status;
-  result->message = last.message;
+  PffBatches(options_, problem, termination, deadline, *goal_target, result).Run();
 }
 
 }  // namespace kinoplan
