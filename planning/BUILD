@@ -398,6 +398,7 @@ cc_library(
     hdrs = ["planner_registry.h"],
     deps = [
         ":fmt_pff",
+        "//collision:collision_checker",
         ":fmt_star",
         ":kino_rrt_star",
         ":planner",

@@ -41,6 +41,8 @@ absl::StatusOr<std::unique_ptr<Planner>> MakeFmtPff(const PlannerConfig& c) {
   FmtPffOptions o;
   o.fmt = WithConfig(FmtStarOptions::Pff(), c);
   o.fmt.num_samples = c.samples;
+  o.refine = c.refine_checker != nullptr;
+  o.refine_checker = c.refine_checker;
   return Validated<FmtPff>(o);
 }
 

@@ -25,6 +25,7 @@
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "absl/strings/string_view.h"
+#include "collision/collision_checker.h"
 #include "planning/planner.h"
 #include "planning/problem.h"
 
@@ -41,6 +42,11 @@ struct PlannerConfig {
   double max_radius = std::numeric_limits<double>::infinity();  // cap on the radius
   // Time step of the densified collision polyline (planning/edge_checker.h).
   double collision_resolution_s = 0.01;
+  // When set, a planner that can refine each new best solution itself
+  // (fmt_pff: FmtPffOptions::refine, planning/refine.h) does so against this
+  // checker (the exact one, margin 0) and reports the best refinement in
+  // PlannerResult::refinement; other planners ignore it. Must outlive Solve().
+  const CollisionChecker* refine_checker = nullptr;
 };
 
 struct PlannerEntry {

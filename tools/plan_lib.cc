@@ -5,7 +5,6 @@
 
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
-#include "planning/fmt_pff.h"
 #include "planning/planner.h"
 #include "learning/car_model.h"
 
@@ -91,20 +90,15 @@ nlohmann::json TrajectoryJson(const Trajectory& traj) {
 absl::StatusOr<PlanOutcome> PlanAndRefine(const PlanningSetup& setup, Planner& planner,
                                           const Termination& termination, bool refine) {
   PlanOutcome out;
-  // fmt_pff refines each new best solution itself, against the exact checker.
-  if (const FmtPff* fmt_pff = dynamic_cast<const FmtPff*>(&planner); refine && fmt_pff) {
-    FmtPffOptions o = fmt_pff->options();
-    o.refine = true;
-    o.refine_checker = &setup.exact_checker();
-    out.result = FmtPff(o).Solve(setup.problem(), termination);
+  out.result = planner.Solve(setup.problem(), termination);
+  // A planner made with PlannerConfig::refine_checker (fmt_pff) refined each
+  // new best solution itself: its best refinement is the outcome's.
+  if (out.result.refinement) {
     out.refined_in_planner = true;
-    if (out.result.refinement) {
-      out.refinement = *out.result.refinement;
-      out.refine_s = out.refinement->time_s;
-    }
+    out.refinement = *out.result.refinement;
+    out.refine_s = out.refinement->time_s;
     return out;
   }
-  out.result = planner.Solve(setup.problem(), termination);
   if (!refine || !out.result.solved()) return out;
   int edges = 0;  // the solution's edges: the goal node's depth
   for (int v = out.result.goal_node; v > 0; v = out.result.tree.node(v).parent) ++edges;

@@ -84,11 +84,12 @@ struct PlanOutcome {
 };
 
 // Solves `setup`'s problem with `planner`, then refines the solution when
-// `refine` (and the planner solved). fmt_pff (planning/fmt_pff.h) instead
-// runs with FmtPffOptions::refine on and the setup's exact checker: it
-// refines every new best solution (each anytime batch that improves) and
-// `refinement` is its best one (PlannerResult::refinement); result.solution
-// stays the planner's tree path. InvalidArgument only for a refinement
+// `refine` (and the planner solved). A planner made with
+// PlannerConfig::refine_checker = &setup.exact_checker() that refines its
+// improvements itself (fmt_pff: every new best solution of its anytime
+// batches) reports its best refinement in PlannerResult::refinement: that
+// one is the outcome's, nothing is refined twice; result.solution stays the
+// planner's tree path. InvalidArgument only for a refinement
 // input the planner should never produce (a bug: the tools report it).
 absl::StatusOr<PlanOutcome> PlanAndRefine(const PlanningSetup& setup, Planner& planner,
                                           const Termination& termination, bool refine);

@@ -93,6 +93,8 @@ int PlanMain(int argc, char** argv, const std::string& fixed_planner) {
   absl::StatusOr<std::unique_ptr<PlanningSetup>> setup =
       MakeToolSetup(*scenario, absl::GetFlag(FLAGS_model_dir));
   if (!setup.ok()) return Bad(std::string(setup.status().message()));
+  // Planners that refine each new best solution (fmt_pff) do so against the exact checker.
+  if (absl::GetFlag(FLAGS_refine)) req.config.refine_checker = &(*setup)->exact_checker();
   absl::StatusOr<std::unique_ptr<Planner>> planner = MakePlanner(req);
   if (!planner.ok()) return Bad(std::string(planner.status().message()));
 

@@ -286,6 +286,8 @@ int Run(int argc, char** argv) {
     absl::StatusOr<std::unique_ptr<PlanningSetup>> setup = MakeToolSetup(*scenario, model_dir);
     if (!setup.ok()) return Bad(std::string(setup.status().message()));
     req.config.seed = PlannerSeed(seed, i);
+    req.config.refine_checker =
+        absl::GetFlag(FLAGS_refine) ? &(*setup)->exact_checker() : nullptr;
     absl::StatusOr<std::unique_ptr<Planner>> planner = MakePlanner(req);
     if (!planner.ok()) return Bad(std::string(planner.status().message()));
 
