@@ -40,3 +40,10 @@ cc_test(
         "//third_party:gtest_main",
     ],
 )
+
+# Malloc settings for the Ipopt benchmarks (keeps MUMPS's blocks; see the file).
+cc_library(
+    name = "benchmark_malloc",
+    srcs = ["benchmark_malloc.cc"],
+    alwayslink = True,
+)

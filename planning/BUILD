@@ -560,6 +560,7 @@ cc_binary(
     testonly = True,
     srcs = ["refine_benchmark.cc"],
     deps = [
+        "//base:benchmark_malloc",
         ":refine",
         ":refine_test_util",
         "//third_party:benchmark_main",

@@ -11,7 +11,6 @@
 //
 // Like //steering:ipopt_benchmark, glibc's trim / mmap thresholds are raised
 // at start-up (Ipopt and MUMPS allocate and free large blocks every solve).
-#include <malloc.h>
 
 #include <algorithm>
 #include <chrono>
@@ -24,13 +23,6 @@
 
 namespace kinoplan {
 namespace {
-
-[[maybe_unused]] const bool kMallocTuned = [] {
-  ::mallopt(M_TRIM_THRESHOLD, 256 << 20);
-  ::mallopt(M_TOP_PAD, 64 << 20);
-  ::mallopt(M_MMAP_THRESHOLD, 256 << 20);
-  return true;
-}();
 
 void BM_Refine(benchmark::State& state, const std::string& name) {
   const std::unique_ptr<StoredPlan> p =

@@ -183,6 +183,7 @@ cc_binary(
     name = "ipopt_benchmark",
     srcs = ["ipopt_benchmark.cc"],
     deps = [
+        "//base:benchmark_malloc",
         ":ipopt_collocation",
         "//dynamics:kinematic_car",
         "//third_party:benchmark_main",

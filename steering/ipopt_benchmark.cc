@@ -15,7 +15,6 @@
 // time on this machine (30 vs 22 ms CPU per problem, measured with the
 // equivalent MALLOC_TRIM_THRESHOLD_ / MALLOC_TOP_PAD_ / MALLOC_MMAP_THRESHOLD_
 // environment variables on a build without this).
-#include <malloc.h>
 
 #include <algorithm>
 #include <chrono>
@@ -29,14 +28,6 @@
 
 namespace kinoplan {
 namespace {
-
-// Process start-up, before main (the benchmark's main is the library's).
-[[maybe_unused]] const bool kMallocTuned = [] {
-  ::mallopt(M_TRIM_THRESHOLD, 256 << 20);
-  ::mallopt(M_TOP_PAD, 64 << 20);
-  ::mallopt(M_MMAP_THRESHOLD, 256 << 20);
-  return true;
-}();
 
 std::vector<StateVector> Starts() {
   std::mt19937_64 rng(2026);
