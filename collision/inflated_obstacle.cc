@@ -1,6 +1,7 @@
 #include "collision/inflated_obstacle.h"
 
 #include <algorithm>
+#include <utility>
 
 namespace kinoplan {
 
@@ -38,6 +39,52 @@ DistanceDerivatives InflatedObstacle::SignedDistance(const Eigen::Vector2d& p) c
   d.value = q[axis] - radius;
   d.gradient[axis] = side[axis];
   return d;
+}
+
+namespace {
+
+// Distance from q to the segment [a, b].
+double PointSegmentDistance(const Eigen::Vector2d& q, const Eigen::Vector2d& a,
+                            const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0 ? std::clamp((q - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - q).norm();
+}
+
+// Whether [a, b] meets the closed box [lo, hi] (slab test).
+bool SegmentMeetsBox(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                     const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
+  double t0 = 0.0, t1 = 1.0;
+  for (int i = 0; i < 2; ++i) {
+    const double d = b[i] - a[i];
+    if (d == 0.0) {
+      if (a[i] < lo[i] || a[i] > hi[i]) return false;
+      continue;
+    }
+    double u = (lo[i] - a[i]) / d, v = (hi[i] - a[i]) / d;
+    if (u > v) std::swap(u, v);
+    t0 = std::max(t0, u);
+    t1 = std::min(t1, v);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+double InflatedObstacle::SegmentDistance(const Eigen::Vector2d& a,
+                                         const Eigen::Vector2d& b) const {
+  if (kind == Kind::kDisc) return PointSegmentDistance(center, a, b) - radius;
+  if (SegmentMeetsBox(a, b, lo, hi)) return -radius - 1.0;  // inside (sign only)
+  // A segment clear of a convex polygon is closest to it at one of its
+  // endpoints or at one of the polygon's vertices.
+  double d = std::min(SignedDistance(a).value, SignedDistance(b).value) + radius;
+  for (const Eigen::Vector2d& v : {lo, hi, Eigen::Vector2d(lo.x(), hi.y()),
+                                   Eigen::Vector2d(hi.x(), lo.y())}) {
+    d = std::min(d, PointSegmentDistance(v, a, b));
+  }
+  return d - radius;
 }
 
 }  // namespace kinoplan

@@ -71,6 +71,11 @@ struct InflatedObstacle {
   }
 
   DistanceDerivatives SignedDistance(const Eigen::Vector2d& p) const;
+  // The smallest SignedDistance(q).value over the closed segment [a, b]
+  // when it is >= 0 (the segment is clear by that much); a negative value
+  // when the segment enters the obstacle (then not the depth: only its sign
+  // is meaningful).
+  double SegmentDistance(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
 };
 
 // The derivatives of |p - c| - r (the disc case above).

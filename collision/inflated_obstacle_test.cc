@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -115,6 +116,37 @@ TEST(InflatedObstacleTest, AgreesWithClearanceOnTheShippedScenarios) {
       if (std::abs(d) > 1e-9) EXPECT_EQ(d > 0, checker.PointFree(p)) << name;
     }
   }
+}
+
+TEST(InflatedObstacleTest, SegmentDistanceIsTheSmallestAlongTheSegment) {
+  // Against a dense sampling of the segment: equal when clear, negative
+  // exactly when a sample is inside (thin boxes included: tunnelling).
+  const std::vector<InflatedObstacle> obstacles = {
+      InflatedObstacle::Disc(V(0.3, -0.2), 0.9),
+      InflatedObstacle::RoundedBox(V(-0.5, -1.0), V(0.7, 0.4), 0.25),
+      InflatedObstacle::RoundedBox(V(-0.05, -2.0), V(0.05, 2.0), 0.0)};  // a thin wall
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  int crossing = 0;
+  for (const InflatedObstacle& o : obstacles) {
+    for (int i = 0; i < 3000; ++i) {
+      const V a(u(rng), u(rng)), b(u(rng), u(rng));
+      double sampled = std::numeric_limits<double>::infinity();
+      for (int k = 0; k <= 4000; ++k) {
+        sampled = std::min(sampled, o.SignedDistance(a + (b - a) * (k / 4000.0)).value);
+      }
+      const double d = o.SegmentDistance(a, b);
+      if (sampled > 1e-3) {
+        EXPECT_GE(d, 0.0);
+        EXPECT_LE(d, sampled + 1e-12);
+        EXPECT_NEAR(d, sampled, 2e-3 * (b - a).norm());
+      } else if (sampled < -1e-3) {
+        EXPECT_LT(d, 0.0) << a.transpose() << " -> " << b.transpose();
+        ++crossing;
+      }
+    }
+  }
+  EXPECT_GT(crossing, 1000);  // the test saw both kinds
 }
 
 }  // namespace

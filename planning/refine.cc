@@ -77,6 +77,11 @@ absl::StatusOr<RefinedPlan> RefinePlan(const PlanningProblem& problem,
     out.intervals = r->intervals;
     out.iterations += r->iterations;
     out.rounds += r->rounds;
+    if (!r->ok() && r->crosses) {  // as a failed check: finer and wider
+      why = absl::StrFormat("not refined: attempt %d (N = %d, margin %.3g m): %s", attempt + 1,
+                            rp.intervals, rp.safety_margin, r->message);
+      continue;
+    }
     if (!r->ok()) {
       why = absl::StrCat("not refined: Ipopt: ", r->message);
       break;

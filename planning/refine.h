@@ -20,7 +20,9 @@
 //  3. The refined trajectory is re-simulated and checked with CheckSolution
 //     (options.check: the planner's resolution) against `exact`. Accepted
 //     when it passes and its cost is <= the plan's.
-//  4. If the check fails, up to options.retries more attempts, each with
+//  4. If the check fails (or the refiner's solutions, with its fallback,
+//     cross an obstacle between their collocation points: RefinementResult::
+//     crosses), up to options.retries more attempts, each with
 //     twice the mesh and twice the margin. If none passes, or Ipopt fails,
 //     or the refined cost is higher, the plan is returned unchanged and
 //     `status` says why.

@@ -296,11 +296,39 @@ cc_test(
 
 # --- Trajectory refinement (a feasible trajectory made locally optimal) ---
 cc_library(
+    name = "obstacle_clearance",
+    srcs = ["obstacle_clearance.cc"],
+    hdrs = ["obstacle_clearance.h"],
+    deps = [
+        ":ipopt_collocation",
+        "//base:check",
+        "//collision:inflated_obstacle",
+        "//dynamics:system",
+        "//dynamics:types",
+        "//third_party:eigen",
+    ],
+)
+
+cc_test(
+    name = "obstacle_clearance_test",
+    size = "small",
+    srcs = ["obstacle_clearance_test.cc"],
+    deps = [
+        ":obstacle_clearance",
+        "//collision:inflated_obstacle",
+        "//dynamics:double_integrator",
+        "//dynamics:kinematic_car",
+        "//third_party:gtest_main",
+    ],
+)
+
+cc_library(
     name = "trajectory_refiner",
     srcs = ["trajectory_refiner.cc"],
     hdrs = ["trajectory_refiner.h"],
     deps = [
         ":ipopt_collocation",
+        ":obstacle_clearance",
         "//base:check",
         "//collision:inflated_obstacle",
         "//dynamics:running_cost",

@@ -158,17 +158,17 @@ class IpoptCollocationImpl {
     }
     for (const PathConstraint* c : p.path_constraints) {
       if (c == nullptr || c->num_rows() < 1 ||
-          static_cast<int>(c->variables().size()) > kMaxPointDim) {
+          static_cast<int>(c->variables().size()) > kMaxPathVariables) {
         return absl::InvalidArgumentError(
             "collocation problem: a path constraint is null, has no rows or too many variables");
       }
       for (size_t j = 0; j < c->variables().size(); ++j) {
         const int v = c->variables()[j];
-        if (v < 0 || v >= n + system_.control_dim() ||
+        if (v < 0 || v > n + system_.control_dim() ||
             (j > 0 && v <= c->variables()[j - 1])) {
           return absl::InvalidArgumentError(
               "collocation problem: path constraint variables must be sorted, distinct, in "
-              "[0, n + m)");
+              "[0, n + m] (n + m: the final time)");
         }
       }
     }

@@ -148,15 +148,20 @@ struct IpoptCollocationOptions {
 // points of a mesh of N intervals are numbered in time order, 0 .. 2N:
 // point 2k is knot k (t = k h, state x_k, control u_k), point 2k + 1 the
 // midpoint of interval k (t = (k + 1/2) h, state xm_k, control
-// (u_k + u_{k+1}) / 2). g sees only the entries of the stacked z = (x, u)
-// listed in variables() (e.g. the position), as v = (z[variables()[0]], ...).
+// (u_k + u_{k+1}) / 2). g sees only the entries of the stacked z = (x, u,
+// tf) listed in variables() (e.g. the position), as v = (z[variables()[0]],
+// ...); index n + m is the final time tf, for constraints that depend on the
+// mesh's interval length tf / N (e.g. a clearance for the chord between
+// neighbouring points).
 // Implementations must be deterministic and side-effect free; Ipopt calls
 // them many times per iteration.
+inline constexpr int kMaxPathVariables = kMaxPointDim + 1;  // (x, u, tf)
+
 class PathConstraint {
  public:
   virtual ~PathConstraint() = default;
   virtual int num_rows() const = 0;  // >= 1
-  // Sorted, distinct, in [0, n + m). At most kMaxPointDim.
+  // Sorted, distinct, in [0, n + m] (n + m: tf). At most kMaxPathVariables.
   virtual const std::vector<int>& variables() const = 0;
   // Whether the constraint holds at `point` (of num_points = 2N + 1).
   virtual bool ImposedAt(int /*point*/, int /*num_points*/) const { return true; }

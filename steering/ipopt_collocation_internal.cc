@@ -85,8 +85,8 @@ HermiteSimpsonTranscription::HermiteSimpsonTranscription(const System& system,
     KINOPLAN_CHECK(c != nullptr && c->num_rows() >= 1);
     const std::vector<int>& vars = c->variables();
     for (size_t j = 0; j < vars.size(); ++j) {
-      KINOPLAN_CHECK(vars[j] >= 0 && vars[j] < P && (j == 0 || vars[j] > vars[j - 1]))
-          << "path constraint variables must be sorted, distinct, in [0, n + m)";
+      KINOPLAN_CHECK(vars[j] >= 0 && vars[j] <= P && (j == 0 || vars[j] > vars[j - 1]))
+          << "path constraint variables must be sorted, distinct, in [0, n + m]";
     }
     for (int point = 0; point < num_points(); ++point) {
       if (!c->ImposedAt(point, num_points())) continue;
@@ -98,7 +98,9 @@ HermiteSimpsonTranscription::HermiteSimpsonTranscription(const System& system,
       const bool midpoint = point % 2 == 1;
       for (int v : vars) {
         std::vector<std::pair<int, double>> cols;
-        if (!midpoint) {
+        if (v == P) {
+          cols.emplace_back(tf_index(), 1.0);
+        } else if (!midpoint) {
           cols.emplace_back(x_index(k) + v, 1.0);  // u_k follows x_k
         } else if (v < n_) {
           cols.emplace_back(xm_index(k) + v, 1.0);
@@ -214,7 +216,7 @@ void HermiteSimpsonTranscription::Constraints(const double* z, double* c) const 
     mid = xm - 0.5 * (xk + xk1) - (h / 8.0) * (fk - fk1);
     def = xk1 - xk - (h / 6.0) * (fk + 4.0 * fm + fk1);
   }
-  double v[kMaxPointDim];
+  double v[kMaxPathVariables];
   for (const PathBlock& b : blocks_) {
     Gather(z, b, v);
     b.constraint->Evaluate(b.point, v, c + b.row);
@@ -260,7 +262,7 @@ void HermiteSimpsonTranscription::JacobianValues(const double* z, double* values
     for (int r = 0; r < 2 * n; ++r)
       for (int j = 0; j < L; ++j) *out++ = J(r, j);
   }
-  double v[kMaxPointDim];
+  double v[kMaxPathVariables];
   std::vector<double> g;
   for (const PathBlock& b : blocks_) {
     const int rows = b.constraint->num_rows(), V = static_cast<int>(b.columns.size());
@@ -356,7 +358,7 @@ void HermiteSimpsonTranscription::HessianValues(const double* z, double sigma,
     for (int a = 0; a < L; ++a)
       for (int b = 0; b <= a; ++b) values[slots[a * L + b]] += H(a, b);
   }
-  double v[kMaxPointDim], hv[kMaxPointDim * kMaxPointDim];
+  double v[kMaxPathVariables], hv[kMaxPathVariables * kMaxPathVariables];
   for (const PathBlock& b : blocks_) {
     const int V = static_cast<int>(b.columns.size());
     Gather(z, b, v);

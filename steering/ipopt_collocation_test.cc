@@ -37,10 +37,12 @@ std::unique_ptr<IpoptCollocation> MakeSolver(const System& sys, RunningCost cost
 
 // A nonlinear test constraint over a state entry, another state entry and
 // a control entry (so a midpoint's averaged control is exercised), two rows,
-// imposed at every point but those divisible by 3 (so ImposedAt is).
+// imposed at every point but those divisible by 3 (so ImposedAt is). With
+// `final_time` the third variable is tf (index n + m) instead.
 class TestPathConstraint final : public PathConstraint {
  public:
-  explicit TestPathConstraint(int n) : vars_{0, 2, n + 1} {}
+  explicit TestPathConstraint(int n, int m = 0, bool final_time = false)
+      : vars_{0, 2, final_time ? n + m : n + 1} {}
   int num_rows() const override { return 2; }
   const std::vector<int>& variables() const override { return vars_; }
   bool ImposedAt(int point, int) const override { return point % 3 != 0; }
@@ -172,6 +174,15 @@ TEST(HermiteSimpsonTranscriptionTest, PathConstraintDerivativesMatchFiniteDiffer
   DoubleIntegrator2D di;
   const TestPathConstraint di_path(4);
   CheckTranscriptionDerivatives(di, UnitCost(2), 5, 7, &di_path);
+}
+
+TEST(HermiteSimpsonTranscriptionTest, PathConstraintOnTheFinalTimeMatchesFiniteDifferences) {
+  KinematicCar car;
+  const TestPathConstraint car_path(4, 2, /*final_time=*/true);
+  CheckTranscriptionDerivatives(car, UnitCost(2), 4, 8, &car_path);
+  DoubleIntegrator2D di;
+  const TestPathConstraint di_path(4, 2, /*final_time=*/true);
+  CheckTranscriptionDerivatives(di, UnitCost(2), 5, 9, &di_path);
 }
 
 TEST(HermiteSimpsonTranscriptionTest, PathConstraintValuesAtKnotsAndMidpoints) {

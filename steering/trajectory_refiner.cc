@@ -8,6 +8,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "base/check.h"
+#include "steering/obstacle_clearance.h"
 
 namespace kinoplan {
 namespace {
@@ -96,49 +97,6 @@ class SquaredDistanceConstraint final : public PathConstraint {
   std::vector<char> imposed_;
 };
 
-// n_j . p >= offset_j at point j (a separating half-plane per point).
-class HalfPlaneConstraint final : public PathConstraint {
- public:
-  HalfPlaneConstraint(const PositionVars& pv, int num_points)
-      : pv_(pv), normal_(num_points), offset_(num_points, -kInf), imposed_(num_points, 0) {}
-  void Set(int point, const Eigen::Vector2d& n, double offset) {
-    normal_[point] = n;
-    offset_[point] = offset;
-    imposed_[point] = 1;
-  }
-  bool any() const { return std::find(imposed_.begin(), imposed_.end(), 1) != imposed_.end(); }
-  int num_rows() const override { return 1; }
-  const std::vector<int>& variables() const override { return pv_.vars; }
-  bool ImposedAt(int point, int) const override { return imposed_[point] != 0; }
-  void Bounds(int point, double* lower, double* upper) const override {
-    *lower = offset_[point];
-    *upper = kInf;
-  }
-  void Evaluate(int point, const double* v, double* g) const override {
-    *g = normal_[point].dot(pv_.Of(v));
-  }
-  void Jacobian(int point, const double*, double* J) const override {
-    pv_.Put(normal_[point], J);
-  }
-  void WeightedHessian(int, const double*, const double*, double* H) const override {
-    std::fill(H, H + 4, 0.0);
-  }
-
- private:
-  const PositionVars& pv_;
-  std::vector<Eigen::Vector2d> normal_;
-  std::vector<double> offset_;
-  std::vector<char> imposed_;
-};
-
-// The margin at points `spacing` apart that keeps the chord between two
-// of them `margin` clear of a circular arc of radius r (a disc, or a
-// rounded box's corner, r = 0 for a sharp one): the chord's midpoint is
-// sqrt((r + m)^2 - spacing^2 / 4) from the centre when both ends are r + m.
-double ChordMargin(double r, double margin, double spacing) {
-  return std::sqrt((r + margin) * (r + margin) + 0.25 * spacing * spacing) - r;
-}
-
 // Positions at the collocation points of a guess (knots and midpoints, in
 // point order).
 std::vector<Eigen::Vector2d> PointPositions(const System& s, const CollocationGuess& g) {
@@ -195,12 +153,6 @@ absl::Status TrajectoryRefinerOptions::Validate() const {
   if (max_rounds < 1) return bad("max_rounds must be >= 1");
   if (!(round_tolerance >= 0)) return bad("round_tolerance must be >= 0");
   if (!(near_distance > 0)) return bad("near_distance must be > 0");
-  if (!(warm_mu_init > 0) || !std::isfinite(warm_mu_init)) {
-    return bad("warm_mu_init must be finite and > 0");
-  }
-  if (!(warm_bound_push > 0) || !(warm_bound_push <= 0.5)) {
-    return bad("warm_bound_push must be in (0, 0.5]");
-  }
   if (!(state_bound_margin >= 0) || !std::isfinite(state_bound_margin)) {
     return bad("state_bound_margin must be finite and >= 0");
   }
@@ -244,31 +196,22 @@ absl::StatusOr<std::unique_ptr<TrajectoryRefiner>> TrajectoryRefiner::Create(
   absl::StatusOr<std::unique_ptr<IpoptCollocation>> solver =
       IpoptCollocation::Create(system, cost, o);
   if (!solver.ok()) return solver.status();
-  IpoptCollocationOptions w = o;
-  w.mu_init = options.warm_mu_init;
-  w.bound_push = options.warm_bound_push;
-  absl::StatusOr<std::unique_ptr<IpoptCollocation>> warm =
-      IpoptCollocation::Create(system, cost, w);
-  if (!warm.ok()) return warm.status();
   return std::unique_ptr<TrajectoryRefiner>(new TrajectoryRefiner(
-      system, std::move(cost), std::move(options), *std::move(solver), *std::move(warm)));
+      system, std::move(cost), std::move(options), *std::move(solver)));
 }
 
 TrajectoryRefiner::TrajectoryRefiner(const System& system, RunningCost cost,
                                      TrajectoryRefinerOptions options,
-                                     std::unique_ptr<IpoptCollocation> solver,
-                                     std::unique_ptr<IpoptCollocation> warm_solver)
+                                     std::unique_ptr<IpoptCollocation> solver)
     : system_(system),
       cost_(std::move(cost)),
       options_(std::move(options)),
-      solver_(std::move(solver)),
-      warm_solver_(std::move(warm_solver)) {}
+      solver_(std::move(solver)) {}
 
 TrajectoryRefiner::~TrajectoryRefiner() = default;
 
 void TrajectoryRefiner::set_stop_request(std::function<bool()> stop) {
-  solver_->set_stop_request(stop);
-  warm_solver_->set_stop_request(std::move(stop));
+  solver_->set_stop_request(std::move(stop));
 }
 
 int TrajectoryRefiner::MeshIntervals(double duration, int edges) const {
@@ -363,80 +306,34 @@ absl::StatusOr<RefinementResult> TrajectoryRefiner::Refine(const RefinementProbl
   cp.tf_max = options_.tf_max_factor * T0;
   cp.state_bound_margin = options_.state_bound_margin;
 
+  std::vector<const PathConstraint*> fixed_constraints;
+  for (const auto& c : fixed) fixed_constraints.push_back(c.get());
   RefinementResult result;
   result.intervals = N;
-  CollocationGuess guess = ResampleTrajectory(initial, N);
-  bool have_boxes = false;
-  for (const InflatedObstacle& o : p.obstacles) {
-    have_boxes |= o.kind == InflatedObstacle::Kind::kRoundedBox;
-  }
-  double previous_cost = kInf;
-  std::optional<CollocationResult> best;  // the last converged round
-  for (int round = 0; round < options_.max_rounds; ++round) {
-    // The obstacle constraints of this round, from the current positions.
-    const std::vector<Eigen::Vector2d> where = PointPositions(system_, guess);
-    // The spacing of each point to its neighbours, for the chord margin.
-    std::vector<double> spacing(num_points, 0.0);
-    for (int j = 0; j + 1 < num_points && options_.chord_margin; ++j) {
-      const double s = (where[j + 1] - where[j]).norm();
-      spacing[j] = std::max(spacing[j], s);
-      spacing[j + 1] = std::max(spacing[j + 1], s);
+  absl::StatusOr<Rounds> exact =
+      RunRounds(p, fixed_constraints, initial, /*half_planes=*/false, &cp, &result);
+  if (!exact.ok()) return exact.status();
+  std::optional<CollocationResult> best = std::move(exact->best);
+  // The fallback (see "Obstacles" above).
+  const double initial_cost = TrajectoryCost(cost_, initial);
+  if (!p.obstacles.empty() && (!best.has_value() || exact->tunnelled || best->cost > initial_cost)) {
+    const std::string why = !best.has_value() ? result.message
+                            : exact->tunnelled ? "the path between two points crosses an obstacle"
+                                               : "the optimum costs more than the start";
+    result.message.clear();
+    absl::StatusOr<Rounds> held =
+        RunRounds(p, fixed_constraints, initial, /*half_planes=*/true, &cp, &result);
+    if (!held.ok()) return held.status();
+    result.fallback = absl::StrCat("half-planes (signed distance: ", why, ")");
+    if (held->best.has_value() && !held->tunnelled &&
+        (!best.has_value() || exact->tunnelled || held->best->cost < best->cost)) {
+      best = std::move(held->best);
+    } else if (!best.has_value() || exact->tunnelled) {
+      result.crosses = exact->tunnelled && held->tunnelled;
+      best.reset();
+      result.message = absl::StrCat(why, "; half-planes: ",
+                                    held->tunnelled ? "crosses an obstacle too" : result.message);
     }
-    std::vector<std::unique_ptr<PathConstraint>> obstacles;
-    for (const InflatedObstacle& o : p.obstacles) {
-      if (o.kind == InflatedObstacle::Kind::kDisc) {
-        std::vector<char> near(num_points, 0);
-        bool any = false;
-        for (int j = 0; j < num_points; ++j) {
-          near[j] = o.SignedDistance(where[j]).value < options_.near_distance;
-          any |= near[j] != 0;
-        }
-        if (!any) continue;
-        double s = 0.0;
-        for (int j = 0; j < num_points; ++j) s = near[j] ? std::max(s, spacing[j]) : s;
-        const double r = o.radius + ChordMargin(o.radius, p.safety_margin, s);
-        obstacles.push_back(std::make_unique<SquaredDistanceConstraint>(pv, o.center, r * r, kInf,
-                                                                        std::move(near)));
-      } else {
-        auto plane = std::make_unique<HalfPlaneConstraint>(pv, num_points);
-        for (int j = 0; j < num_points; ++j) {
-          const DistanceDerivatives d = o.SignedDistance(where[j]);
-          if (d.value >= options_.near_distance) continue;
-          // d(p0) + n . (p - p0) >= margin  <=>  n . p >= margin - d(p0) + n . p0.
-          plane->Set(j, d.gradient,
-                     ChordMargin(o.radius, p.safety_margin, spacing[j]) - d.value +
-                         d.gradient.dot(where[j]));
-        }
-        if (plane->any()) obstacles.push_back(std::move(plane));
-      }
-    }
-    cp.path_constraints.clear();
-    for (const auto& c : fixed) cp.path_constraints.push_back(c.get());
-    for (const auto& c : obstacles) cp.path_constraints.push_back(c.get());
-    absl::StatusOr<CollocationResult> r =
-        (round == 0 ? solver_ : warm_solver_)->SolveFrom(cp, {guess});
-    if (!r.ok()) return r.status();
-    ++result.rounds;
-    for (const CollocationAttempt& a : r->attempts) result.iterations += a.iterations;
-    if (!r->ok()) {
-      result.message = absl::StrCat("round ", round + 1, ": ", CollocationStatusName(r->status),
-                                    r->message.empty() ? "" : ": ", r->message);
-      break;
-    }
-    best = *r;
-    guess = r->knots;
-    // Another round when a point now violates an obstacle it was not
-    // constrained against, or (boxes) while the half-planes still move.
-    bool violated = false;
-    const std::vector<Eigen::Vector2d> now = PointPositions(system_, guess);
-    for (const InflatedObstacle& o : p.obstacles) {
-      for (const Eigen::Vector2d& q : now) {
-        if (o.SignedDistance(q).value < 0.5 * p.safety_margin) violated = true;
-      }
-    }
-    const double change = std::abs(r->cost - previous_cost) / std::max(1.0, std::abs(r->cost));
-    previous_cost = r->cost;
-    if (!violated && (!have_boxes || change <= options_.round_tolerance)) break;
   }
   if (best.has_value()) {
     result.converged = true;
@@ -445,6 +342,72 @@ absl::StatusOr<RefinementResult> TrajectoryRefiner::Refine(const RefinementProbl
     result.cost = best->cost;
   }
   return result;
+}
+
+absl::StatusOr<TrajectoryRefiner::Rounds> TrajectoryRefiner::RunRounds(
+    const RefinementProblem& p, const std::vector<const PathConstraint*>& fixed,
+    const Trajectory& initial, bool half_planes, CollocationProblem* cp,
+    RefinementResult* result) {
+  const int N = cp->intervals, num_points = 2 * N + 1;
+  CollocationGuess guess = ResampleTrajectory(initial, N);
+  Rounds out;
+  double previous_cost = std::numeric_limits<double>::infinity();
+  for (int round = 0; round < options_.max_rounds; ++round) {
+    // Each obstacle is imposed at the points near it (by the current
+    // positions): its clearance (steering/obstacle_clearance.h), boxes
+    // linearised there with half_planes.
+    const std::vector<Eigen::Vector2d> where = PointPositions(system_, guess);
+    std::vector<std::unique_ptr<ObstacleClearance>> obstacles;
+    for (const InflatedObstacle& o : p.obstacles) {
+      std::vector<char> near(num_points, 0);
+      bool any = false;
+      for (int j = 0; j < num_points; ++j) {
+        near[j] = o.SignedDistance(where[j]).value < options_.near_distance;
+        any |= near[j] != 0;
+      }
+      if (!any) continue;
+      obstacles.push_back(std::make_unique<ObstacleClearance>(
+          system_, o, p.safety_margin, N, options_.chord_margin, std::move(near)));
+      if (half_planes && o.kind == InflatedObstacle::Kind::kRoundedBox) {
+        obstacles.back()->LinearizeAt(where);
+      }
+    }
+    cp->path_constraints = fixed;
+    for (const auto& c : obstacles) cp->path_constraints.push_back(c.get());
+    absl::StatusOr<CollocationResult> r = solver_->SolveFrom(*cp, {guess});
+    if (!r.ok()) return r.status();
+    ++result->rounds;
+    for (const CollocationAttempt& a : r->attempts) result->iterations += a.iterations;
+    if (!r->ok()) {
+      result->message = absl::StrCat(half_planes ? "half-planes, " : "", "round ", round + 1,
+                                     ": ", CollocationStatusName(r->status),
+                                     r->message.empty() ? "" : ": ", r->message);
+      break;
+    }
+    guess = r->knots;
+    const double change = std::abs(r->cost - previous_cost) / std::max(1.0, std::abs(r->cost));
+    previous_cost = r->cost;
+    out.best = *std::move(r);
+    // Tunnelling: two neighbouring points on either side of an obstacle
+    // (the points' margins hold, the path between them does not).
+    const std::vector<Eigen::Vector2d> now = PointPositions(system_, guess);
+    out.tunnelled = false;
+    bool violated = false;
+    for (const InflatedObstacle& o : p.obstacles) {
+      for (int j = 0; j < num_points; ++j) {
+        if (o.SignedDistance(now[j]).value < 0.5 * p.safety_margin) violated = true;
+        if (j + 1 < num_points && o.SegmentDistance(now[j], now[j + 1]) < 0) {
+          out.tunnelled = true;
+        }
+      }
+    }
+    if (out.tunnelled) break;
+    // Another round when a point now comes closer than half the margin to
+    // an obstacle it was not constrained against; with half-planes (a
+    // linearisation) until the cost settles.
+    if (!violated && (!half_planes || change <= options_.round_tolerance)) break;
+  }
+  return out;
 }
 
 }  // namespace kinoplan

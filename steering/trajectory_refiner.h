@@ -27,39 +27,46 @@
 // midpoint (IpoptCollocation's PathConstraint).
 //
 // ## Obstacles as smooth constraints
-//  - Disc (c, R): |p - c|^2 >= (R + margin)^2, exact (Hessian 2 lambda I).
-//  - Rounded box: the separating half-plane of each collocation point,
-//      d(p0) + n(p0) . (p - p0) >= margin,
-//    with d, n the box's signed distance and its gradient at the point's
-//    current position p0 (collision/inflated_obstacle.h). It is linear (no
-//    Hessian), and conservative: the rounded box is convex, so every p on
-//    the half-plane's side is outside it (by at least the margin). Fixed
-//    half-planes also keep each point on its side of the box: the plan's
-//    homotopy class. Being a linearisation, they are re-chosen from the
-//    solution and the problem re-solved, warm-started from its own
-//    solution ("rounds", up to max_rounds, until the cost moves by less than
-//    round_tolerance relative): the fixed point of the rounds is a KKT point
-//    of the problem with the true rounded boxes (a point's half-plane is
-//    then tangent to the box at the nearest point, where the true
-//    constraint's gradient is n).
-//  - Chord margin: the constraints hold at points; between two points s
-//    apart the path is close to their chord, which passes
-//    sqrt((r + m)^2 - s^2 / 4) from the centre of an arc of radius r (a
-//    disc, or a rounded box's corner: r = the inflation, 0 for a robot of
-//    radius 0 at a sharp corner) whose points are r + m away. So each point
-//    gets the margin m' = sqrt((r + m)^2 + s^2 / 4) - r, s = the larger
-//    distance to its neighbouring points in the current round: the chords
-//    then keep m. (On circles of radius ~1 this adds ~s^2 / 8; at the walls'
-//    sharp corners ~s / 2, ~0.1 m at the default mesh.)
+// Every obstacle, disc or rounded box, through its exact signed distance d
+// (collision/inflated_obstacle.h) at the knots and midpoints near it:
+// d(p) >= M with M the safety margin grown so that the chord to the
+// neighbouring points keeps the margin too (steering/obstacle_clearance.h:
+// M from the point's own speed and tf / 2N, a smooth function of the
+// decision variables). A disc's d is smooth; a rounded box's is C^1
+// outside the box, its Hessian piecewise. Exact first and second
+// derivatives. Being one fixed NLP, its solution is a fixed point of the
+// refinement.
+//  - Deviation from the suggestion (a separating half-plane per
+//    point, re-chosen in rounds): measured on the shipped plans and 30
+//    random DI worlds with boxes (random_envs --seed=5 --box_probability=0.6
+//    --samples=500), the half-planes needed 2-8 rounds (di_walls 5, 49
+//    Ipopt iterations; the signed distance 1 round, 18) and on one world
+//    ran into a local optimum 3x the plan's cost (40.4 vs 13.9; the signed
+//    distance: 12.5). Homotopy: the solve starts from the collision-free
+//    plan with every point outside by M; it is not otherwise held to the
+//    plan's side of each obstacle, and it can tunnel: with Ipopt's default
+//    mu_init = 0.1 on di_walls two neighbouring points ended on either side
+//    of a thin wall (cost 10.7). Hence the fallback below.
+//  - Fallback (homotopy held): when the solution's polyline through its
+//    collocation points enters an obstacle (tunnelling), or Ipopt fails, or
+//    the optimum costs more than the start, the problem is solved again
+//    with every box linearised at each point's current position, the
+//    separating half-plane d(p0) + n(p0) . (p - p0) >= M (conservative: d
+//    is convex outside the box; it keeps each point on its side of the
+//    box), re-linearised from the solution in rounds until the cost moves
+//    by less than round_tolerance. The better valid result is kept;
+//    RefinementResult::fallback says that it ran and why.
 //  - Only obstacles within near_distance of a point's current position (by
-//    signed distance) are imposed at that point; after each round every
-//    point is re-checked against all obstacles and the rounds continue
-//    while one would be violated. (The continuous trajectory is checked by
-//    the caller anyway: planning/refine.h.)
-// Between collocation points the path can still clip an obstacle corner or
-// a disc by less than the margin allows; the caller verifies the
-// re-simulated trajectory (planning/refine.h retries with a finer mesh and a
-// larger margin).
+//    signed distance) are imposed at that point; if the solution brings a
+//    point closer than half the margin to an obstacle not imposed there,
+//    the problem is re-solved from it (a "round", up to max_rounds; with
+//    Ipopt's usual start, as the first: a warm start with a small barrier
+//    from the infeasible point ended in a different local optimum than a
+//    fresh refinement of the result, breaking the fixed point).
+// Between collocation points the path can still clip an obstacle by less
+// than the chord margin allows (the speed varies, the path curves); the
+// caller verifies the re-simulated trajectory (planning/refine.h retries
+// with a finer mesh and a larger margin).
 //
 // ## Mesh and warm start
 // N = clamp(max(ceil(duration / interval_duration), intervals_per_edge *
@@ -101,17 +108,15 @@ struct TrajectoryRefinerOptions {
   int intervals_per_edge = 2;       // >= 0
   int min_intervals = 20;           // >= 2
   int max_intervals = 400;          // >= min_intervals, <= 10000
-  // Rounds of half-plane re-linearisation.
+  // Re-solves when a point ends near an obstacle not imposed there, and
+  // the fallback's half-plane rounds (until the cost moves by less than
+  // round_tolerance, relative).
   int max_rounds = 8;               // >= 1
-  double round_tolerance = 1e-6;    // relative cost change that ends them (>= 0)
-  // Ipopt's mu_init and bound_push for the rounds after the first, which
-  // start from the previous round's optimum (the first uses ipopt's).
-  double warm_mu_init = 1e-5;       // > 0
-  double warm_bound_push = 1e-6;    // in (0, 0.5]
+  double round_tolerance = 1e-6;    // >= 0
   double near_distance = 1.5;       // [m] obstacles imposed at points closer than this (> 0)
   // Grow each point's obstacle margin so that the chord to its neighbours
-  // keeps the margin from a circular arc (see "Obstacles" above). Off, the
-  // walls' sharp corners are cut between points at the default mesh.
+  // keeps the margin (steering/obstacle_clearance.h). Off, sharp corners
+  // are cut between points at the default mesh.
   bool chord_margin = true;
   // Finite state bounds tightened by this much at the collocation points
   // (the re-integrated state overshoots a bound it rides between them by
@@ -152,6 +157,9 @@ struct RefinementResult {
   int intervals = 0;        // N
   int rounds = 0;           // Ipopt solves
   int iterations = 0;       // Ipopt iterations, all rounds
+  std::string fallback;     // non-empty when the half-plane fallback ran, and why
+  bool crosses = false;     // not converged because the solutions' polylines through
+                            // their points enter an obstacle (a finer mesh may help)
   bool ok() const { return converged; }
 };
 
@@ -182,15 +190,24 @@ class TrajectoryRefiner {
 
  private:
   TrajectoryRefiner(const System& system, RunningCost cost, TrajectoryRefinerOptions options,
-                    std::unique_ptr<IpoptCollocation> solver,
-                    std::unique_ptr<IpoptCollocation> warm_solver);
+                    std::unique_ptr<IpoptCollocation> solver);
   absl::Status ValidateInput(const RefinementProblem& problem, const Trajectory& initial) const;
+  // The rounds of one formulation on `cp` (mesh and fixed constraints set,
+  // the obstacles added per round); rounds, iterations and a failure's
+  // message go into `result`.
+  struct Rounds {
+    std::optional<CollocationResult> best;  // the last converged round
+    bool tunnelled = false;                 // its points' polyline enters an obstacle
+  };
+  absl::StatusOr<Rounds> RunRounds(const RefinementProblem& p,
+                                   const std::vector<const PathConstraint*>& fixed,
+                                   const Trajectory& initial, bool half_planes,
+                                   CollocationProblem* cp, RefinementResult* result);
 
   const System& system_;
   RunningCost cost_;
   TrajectoryRefinerOptions options_;
-  std::unique_ptr<IpoptCollocation> solver_;       // the first round
-  std::unique_ptr<IpoptCollocation> warm_solver_;  // later rounds (warm_mu_init)
+  std::unique_ptr<IpoptCollocation> solver_;
 };
 
 // The initial trajectory resampled on a mesh of N intervals over [0, tf]
