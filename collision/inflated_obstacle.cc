@@ -73,18 +73,13 @@ bool SegmentMeetsBox(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
 
 }  // namespace
 
-double InflatedObstacle::SegmentDistance(const Eigen::Vector2d& a,
-                                         const Eigen::Vector2d& b) const {
-  if (kind == Kind::kDisc) return PointSegmentDistance(center, a, b) - radius;
-  if (SegmentMeetsBox(a, b, lo, hi)) return -radius - 1.0;  // inside (sign only)
-  // A segment clear of a convex polygon is closest to it at one of its
-  // endpoints or at one of the polygon's vertices.
-  double d = std::min(SignedDistance(a).value, SignedDistance(b).value) + radius;
-  for (const Eigen::Vector2d& v : {lo, hi, Eigen::Vector2d(lo.x(), hi.y()),
-                                   Eigen::Vector2d(hi.x(), lo.y())}) {
-    d = std::min(d, PointSegmentDistance(v, a, b));
+bool InflatedObstacle::Tunnels(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
+  if (kind == Kind::kDisc) return PointSegmentDistance(center, a, b) < 0.5 * radius;
+  if (!SegmentMeetsBox(a, b, lo, hi)) return false;
+  for (int i = 0; i < 2; ++i) {
+    if ((a[i] < lo[i] && b[i] > hi[i]) || (b[i] < lo[i] && a[i] > hi[i])) return true;
   }
-  return d - radius;
+  return false;
 }
 
 }  // namespace kinoplan

@@ -71,11 +71,13 @@ struct InflatedObstacle {
   }
 
   DistanceDerivatives SignedDistance(const Eigen::Vector2d& p) const;
-  // The smallest SignedDistance(q).value over the closed segment [a, b]
-  // when it is >= 0 (the segment is clear by that much); a negative value
-  // when the segment enters the obstacle (then not the depth: only its sign
-  // is meaningful).
-  double SegmentDistance(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
+  // Whether the segment [a, b] passes through the obstacle from one side
+  // to the other (tunnels), as opposed to clipping its boundary (a chord
+  // across a corner or a cap): for a box, the segment meets the box [lo,
+  // hi] itself and its ends lie beyond opposite faces on some axis (a < lo
+  // and b > hi, or the reverse); for a disc, it passes within half the
+  // radius of the centre.
+  bool Tunnels(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
 };
 
 // The derivatives of |p - c| - r (the disc case above).

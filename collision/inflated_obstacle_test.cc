@@ -118,35 +118,21 @@ TEST(InflatedObstacleTest, AgreesWithClearanceOnTheShippedScenarios) {
   }
 }
 
-TEST(InflatedObstacleTest, SegmentDistanceIsTheSmallestAlongTheSegment) {
-  // Against a dense sampling of the segment: equal when clear, negative
-  // exactly when a sample is inside (thin boxes included: tunnelling).
-  const std::vector<InflatedObstacle> obstacles = {
-      InflatedObstacle::Disc(V(0.3, -0.2), 0.9),
-      InflatedObstacle::RoundedBox(V(-0.5, -1.0), V(0.7, 0.4), 0.25),
-      InflatedObstacle::RoundedBox(V(-0.05, -2.0), V(0.05, 2.0), 0.0)};  // a thin wall
-  std::mt19937_64 rng(9);
-  std::uniform_real_distribution<double> u(-3.0, 3.0);
-  int crossing = 0;
-  for (const InflatedObstacle& o : obstacles) {
-    for (int i = 0; i < 3000; ++i) {
-      const V a(u(rng), u(rng)), b(u(rng), u(rng));
-      double sampled = std::numeric_limits<double>::infinity();
-      for (int k = 0; k <= 4000; ++k) {
-        sampled = std::min(sampled, o.SignedDistance(a + (b - a) * (k / 4000.0)).value);
-      }
-      const double d = o.SegmentDistance(a, b);
-      if (sampled > 1e-3) {
-        EXPECT_GE(d, 0.0);
-        EXPECT_LE(d, sampled + 1e-12);
-        EXPECT_NEAR(d, sampled, 2e-3 * (b - a).norm());
-      } else if (sampled < -1e-3) {
-        EXPECT_LT(d, 0.0) << a.transpose() << " -> " << b.transpose();
-        ++crossing;
-      }
-    }
-  }
-  EXPECT_GT(crossing, 1000);  // the test saw both kinds
+TEST(InflatedObstacleTest, TunnelsThroughButNotAcrossACorner) {
+  const InflatedObstacle wall = InflatedObstacle::RoundedBox(V(-0.05, -2.0), V(0.05, 2.0), 0.0);
+  EXPECT_TRUE(wall.Tunnels(V(-0.2, 0.3), V(0.2, 0.5)));    // through the thin wall
+  EXPECT_TRUE(wall.Tunnels(V(0.2, 1.9), V(-0.1, 1.7)));    // through it, near its end
+  EXPECT_FALSE(wall.Tunnels(V(-0.2, 1.9), V(0.01, 2.2)));  // across the corner (clips it)
+  EXPECT_FALSE(wall.Tunnels(V(-0.2, 2.1), V(0.2, 2.1)));   // beyond its end
+  EXPECT_FALSE(wall.Tunnels(V(-0.2, 0.0), V(-0.1, 1.0)));  // beside it
+  const InflatedObstacle box = InflatedObstacle::RoundedBox(V(0, 0), V(2, 1), 0.3);
+  EXPECT_TRUE(box.Tunnels(V(-0.5, 0.5), V(2.5, 0.6)));
+  EXPECT_TRUE(box.Tunnels(V(1.0, -0.5), V(1.2, 1.5)));
+  EXPECT_FALSE(box.Tunnels(V(-0.5, 0.5), V(1.0, 1.5)));    // adjacent faces: a corner cut
+  EXPECT_FALSE(box.Tunnels(V(-0.2, 1.2), V(2.2, 1.2)));    // through the rounding only
+  const InflatedObstacle disc = InflatedObstacle::Disc(V(0, 0), 1.0);
+  EXPECT_TRUE(disc.Tunnels(V(-2, 0.1), V(2, 0.2)));
+  EXPECT_FALSE(disc.Tunnels(V(-2, 0.9), V(2, 0.9)));       // a cap
 }
 
 }  // namespace

@@ -318,7 +318,7 @@ absl::StatusOr<RefinementResult> TrajectoryRefiner::Refine(const RefinementProbl
   const double initial_cost = TrajectoryCost(cost_, initial);
   if (!p.obstacles.empty() && (!best.has_value() || exact->tunnelled || best->cost > initial_cost)) {
     const std::string why = !best.has_value() ? result.message
-                            : exact->tunnelled ? "the path between two points crosses an obstacle"
+                            : exact->tunnelled ? "it tunnels through an obstacle between two points"
                                                : "the optimum costs more than the start";
     result.message.clear();
     absl::StatusOr<Rounds> held =
@@ -332,7 +332,7 @@ absl::StatusOr<RefinementResult> TrajectoryRefiner::Refine(const RefinementProbl
       result.crosses = exact->tunnelled && held->tunnelled;
       best.reset();
       result.message = absl::StrCat(why, "; half-planes: ",
-                                    held->tunnelled ? "crosses an obstacle too" : result.message);
+                                    held->tunnelled ? "tunnels too" : result.message);
     }
   }
   if (best.has_value()) {
@@ -349,25 +349,34 @@ absl::StatusOr<TrajectoryRefiner::Rounds> TrajectoryRefiner::RunRounds(
     const Trajectory& initial, bool half_planes, CollocationProblem* cp,
     RefinementResult* result) {
   const int N = cp->intervals, num_points = 2 * N + 1;
-  CollocationGuess guess = ResampleTrajectory(initial, N);
+  const CollocationGuess start = ResampleTrajectory(initial, N);
+  CollocationGuess guess = start;
+  // near[i][j]: obstacle i is imposed at point j. It starts with the points
+  // near it in the initial trajectory and grows with those near it in any
+  // round's solution (a union: the constraint set only grows).
+  std::vector<std::vector<char>> near(p.obstacles.size(), std::vector<char>(num_points, 0));
+  const auto add_near = [&](const std::vector<Eigen::Vector2d>& where) {
+    for (size_t i = 0; i < p.obstacles.size(); ++i) {
+      for (int j = 0; j < num_points; ++j) {
+        if (p.obstacles[i].SignedDistance(where[j]).value < options_.near_distance) {
+          near[i][j] = 1;
+        }
+      }
+    }
+  };
+  add_near(PointPositions(system_, start));
   Rounds out;
   double previous_cost = std::numeric_limits<double>::infinity();
   for (int round = 0; round < options_.max_rounds; ++round) {
-    // Each obstacle is imposed at the points near it (by the current
-    // positions): its clearance (steering/obstacle_clearance.h), boxes
-    // linearised there with half_planes.
+    // Each obstacle's clearance (steering/obstacle_clearance.h) at its
+    // points, boxes linearised at the current positions with half_planes.
     const std::vector<Eigen::Vector2d> where = PointPositions(system_, guess);
     std::vector<std::unique_ptr<ObstacleClearance>> obstacles;
-    for (const InflatedObstacle& o : p.obstacles) {
-      std::vector<char> near(num_points, 0);
-      bool any = false;
-      for (int j = 0; j < num_points; ++j) {
-        near[j] = o.SignedDistance(where[j]).value < options_.near_distance;
-        any |= near[j] != 0;
-      }
-      if (!any) continue;
+    for (size_t i = 0; i < p.obstacles.size(); ++i) {
+      const InflatedObstacle& o = p.obstacles[i];
+      if (std::find(near[i].begin(), near[i].end(), 1) == near[i].end()) continue;
       obstacles.push_back(std::make_unique<ObstacleClearance>(
-          system_, o, p.safety_margin, N, options_.chord_margin, std::move(near)));
+          system_, o, p.safety_margin, N, options_.chord_margin, near[i]));
       if (half_planes && o.kind == InflatedObstacle::Kind::kRoundedBox) {
         obstacles.back()->LinearizeAt(where);
       }
@@ -384,28 +393,39 @@ absl::StatusOr<TrajectoryRefiner::Rounds> TrajectoryRefiner::RunRounds(
                                      r->message.empty() ? "" : ": ", r->message);
       break;
     }
-    guess = r->knots;
     const double change = std::abs(r->cost - previous_cost) / std::max(1.0, std::abs(r->cost));
     previous_cost = r->cost;
-    out.best = *std::move(r);
     // Tunnelling: two neighbouring points on either side of an obstacle
-    // (the points' margins hold, the path between them does not).
-    const std::vector<Eigen::Vector2d> now = PointPositions(system_, guess);
-    out.tunnelled = false;
-    bool violated = false;
-    for (const InflatedObstacle& o : p.obstacles) {
+    // (the points' margins hold, the path between them goes through it).
+    // Violated: a point closer than half the margin to an obstacle not
+    // imposed there.
+    const std::vector<Eigen::Vector2d> now = PointPositions(system_, r->knots);
+    bool violated = false, tunnelled = false;
+    for (size_t i = 0; i < p.obstacles.size(); ++i) {
+      const InflatedObstacle& o = p.obstacles[i];
       for (int j = 0; j < num_points; ++j) {
-        if (o.SignedDistance(now[j]).value < 0.5 * p.safety_margin) violated = true;
-        if (j + 1 < num_points && o.SegmentDistance(now[j], now[j + 1]) < 0) {
-          out.tunnelled = true;
-        }
+        violated |= !near[i][j] && o.SignedDistance(now[j]).value < 0.5 * p.safety_margin;
+        tunnelled |= j + 1 < num_points && o.Tunnels(now[j], now[j + 1]);
       }
     }
-    if (out.tunnelled) break;
-    // Another round when a point now comes closer than half the margin to
-    // an obstacle it was not constrained against; with half-planes (a
-    // linearisation) until the cost settles.
-    if (!violated && (!half_planes || change <= options_.round_tolerance)) break;
+    add_near(now);
+    out.tunnelled = tunnelled;
+    out.best.reset();
+    if (tunnelled) {
+      out.best = *std::move(r);
+      break;
+    }
+    if (violated) {  // again from the (collision-free) start, with more constraints
+      guess = start;
+      result->message =
+          absl::StrCat("after ", round + 1, " rounds a point is near an obstacle not imposed there");
+      continue;
+    }
+    result->message.clear();
+    guess = r->knots;
+    out.best = *std::move(r);
+    // With half-planes (a linearisation) until the cost settles.
+    if (!half_planes || change <= options_.round_tolerance) break;
   }
   return out;
 }

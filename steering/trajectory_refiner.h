@@ -47,8 +47,10 @@
 //    plan's side of each obstacle, and it can tunnel: with Ipopt's default
 //    mu_init = 0.1 on di_walls two neighbouring points ended on either side
 //    of a thin wall (cost 10.7). Hence the fallback below.
-//  - Fallback (homotopy held): when the solution's polyline through its
-//    collocation points enters an obstacle (tunnelling), or Ipopt fails, or
+//  - Fallback (homotopy held): when a segment between two neighbouring
+//    collocation points of the solution passes through an obstacle
+//    (InflatedObstacle::Tunnels; clipping a corner is left to the check of
+//    the continuous trajectory), or Ipopt fails, or
 //    the optimum costs more than the start, the problem is solved again
 //    with every box linearised at each point's current position, the
 //    separating half-plane d(p0) + n(p0) . (p - p0) >= M (conservative: d
@@ -56,13 +58,15 @@
 //    box), re-linearised from the solution in rounds until the cost moves
 //    by less than round_tolerance. The better valid result is kept;
 //    RefinementResult::fallback says that it ran and why.
-//  - Only obstacles within near_distance of a point's current position (by
-//    signed distance) are imposed at that point; if the solution brings a
-//    point closer than half the margin to an obstacle not imposed there,
-//    the problem is re-solved from it (a "round", up to max_rounds; with
-//    Ipopt's usual start, as the first: a warm start with a small barrier
-//    from the infeasible point ended in a different local optimum than a
-//    fresh refinement of the result, breaking the fixed point).
+//  - Only obstacles within near_distance of a point (by signed distance)
+//    are imposed at it: near the initial trajectory, and near any round's
+//    solution (the sets only grow). If a solution brings a point closer
+//    than half the margin to an obstacle not imposed there, the problem is
+//    solved again from the initial trajectory with the grown sets (a
+//    "round", up to max_rounds). Every solve starts as the first, with
+//    Ipopt's mu_init (a warm start with a small barrier from the previous
+//    solution ended in a different local optimum than a fresh refinement of
+//    the result, breaking the fixed point).
 // Between collocation points the path can still clip an obstacle by less
 // than the chord margin allows (the speed varies, the path curves); the
 // caller verifies the re-simulated trajectory (planning/refine.h retries
@@ -158,8 +162,8 @@ struct RefinementResult {
   int rounds = 0;           // Ipopt solves
   int iterations = 0;       // Ipopt iterations, all rounds
   std::string fallback;     // non-empty when the half-plane fallback ran, and why
-  bool crosses = false;     // not converged because the solutions' polylines through
-                            // their points enter an obstacle (a finer mesh may help)
+  bool crosses = false;     // not converged because the solutions tunnel through an
+                            // obstacle between two points (a finer mesh may help)
   bool ok() const { return converged; }
 };
 
@@ -197,7 +201,7 @@ class TrajectoryRefiner {
   // message go into `result`.
   struct Rounds {
     std::optional<CollocationResult> best;  // the last converged round
-    bool tunnelled = false;                 // its points' polyline enters an obstacle
+    bool tunnelled = false;                 // it tunnels between two points
   };
   absl::StatusOr<Rounds> RunRounds(const RefinementProblem& p,
                                    const std::vector<const PathConstraint*>& fixed,
