@@ -87,6 +87,57 @@ TEST(RefinePlanTest, RefiningARefinedTrajectoryIsAFixedPoint) {
   }
 }
 
+RefinementProblem ProblemOf(const StoredPlan& p) {
+  RefinementProblem rp;
+  rp.start = p.problem.start;
+  rp.obstacles = p.exact->obstacles();
+  rp.workspace_min = p.exact->workspace_min();
+  rp.workspace_max = p.exact->workspace_max();
+  rp.goal_position = p.problem.goal_position;
+  rp.goal_tolerance = p.problem.goal_tolerance;
+  return rp;
+}
+
+TEST(RefinePlanTest, AJumpAcrossAWallIsCaughtAndSolvedAgain) {
+  // With Ipopt's default mu_init = 0.1 the first solve of di_walls moves
+  // points that were far from a wall through it (cost ~10.7); they come out
+  // near a wall not imposed on them, so the refiner solves again from the
+  // plan with those constraints added: the way around the walls.
+  const std::unique_ptr<StoredPlan> p = Load("di_walls");
+  TrajectoryRefinerOptions o;
+  o.ipopt.mu_init = 0.1;
+  auto refiner = TrajectoryRefiner::Create(*p->system, p->problem.cost, o);
+  ASSERT_TRUE(refiner.ok());
+  absl::StatusOr<RefinementResult> r = (*refiner)->Refine(ProblemOf(*p), p->plan);
+  ASSERT_TRUE(r.ok() && r->ok()) << (r.ok() ? r->message : r.status().ToString());
+  EXPECT_GE(r->rounds, 2);
+  EXPECT_TRUE(CheckSolution(p->problem, *p->exact, r->trajectory, r->cost).ok());
+  EXPECT_GT(r->cost, 22.0);  // not through a wall (the way around costs ~22.9)
+  EXPECT_LT(r->cost, p->cost);
+}
+
+TEST(RefinePlanTest, HoldingTheHomotopyReachesTheSameOptimumOnTheShippedPlans) {
+  // The half-plane formulation (the fallback's, or hold_homotopy) keeps each
+  // point on its side of every box: on the shipped plans it finds the same
+  // way and, within its rounds' tolerance, the same cost.
+  for (const std::string name : {"di_walls", "car_walls"}) {
+    const std::unique_ptr<StoredPlan> p = Load(name);
+    TrajectoryRefinerOptions o;
+    o.hold_homotopy = true;
+    auto held = TrajectoryRefiner::Create(*p->system, p->problem.cost, o);
+    auto plain = TrajectoryRefiner::Create(*p->system, p->problem.cost);
+    ASSERT_TRUE(held.ok() && plain.ok());
+    absl::StatusOr<RefinementResult> h = (*held)->Refine(ProblemOf(*p), p->plan);
+    absl::StatusOr<RefinementResult> d = (*plain)->Refine(ProblemOf(*p), p->plan);
+    ASSERT_TRUE(h.ok() && h->ok() && d.ok() && d->ok()) << name;
+    EXPECT_GT(h->rounds, 1) << name;  // re-linearised
+    EXPECT_EQ(d->rounds, 1) << name;
+    EXPECT_TRUE(d->fallback.empty()) << name << ": " << d->fallback;
+    EXPECT_TRUE(CheckSolution(p->problem, *p->exact, h->trajectory, h->cost).ok()) << name;
+    EXPECT_NEAR(h->cost, d->cost, 5e-3 * d->cost) << name;
+  }
+}
+
 TEST(RefinePlanTest, WhenIpoptFailsThePlanIsReturnedUnchangedWithTheReason) {
   const std::unique_ptr<StoredPlan> p = Load("car_forest");
   RefineOptions o;

@@ -310,13 +310,14 @@ absl::StatusOr<RefinementResult> TrajectoryRefiner::Refine(const RefinementProbl
   for (const auto& c : fixed) fixed_constraints.push_back(c.get());
   RefinementResult result;
   result.intervals = N;
-  absl::StatusOr<Rounds> exact =
-      RunRounds(p, fixed_constraints, initial, /*half_planes=*/false, &cp, &result);
+  absl::StatusOr<Rounds> exact = RunRounds(p, fixed_constraints, initial,
+                                           /*half_planes=*/options_.hold_homotopy, &cp, &result);
   if (!exact.ok()) return exact.status();
   std::optional<CollocationResult> best = std::move(exact->best);
   // The fallback (see "Obstacles" above).
   const double initial_cost = TrajectoryCost(cost_, initial);
-  if (!p.obstacles.empty() && (!best.has_value() || exact->tunnelled || best->cost > initial_cost)) {
+  if (!options_.hold_homotopy && !p.obstacles.empty() &&
+      (!best.has_value() || exact->tunnelled || best->cost > initial_cost)) {
     const std::string why = !best.has_value() ? result.message
                             : exact->tunnelled ? "it tunnels through an obstacle between two points"
                                                : "the optimum costs more than the start";

@@ -118,6 +118,10 @@ struct TrajectoryRefinerOptions {
   int max_rounds = 8;               // >= 1
   double round_tolerance = 1e-6;    // >= 0
   double near_distance = 1.5;       // [m] obstacles imposed at points closer than this (> 0)
+  // true: the boxes as half-planes from the start (the fallback's
+  // formulation below): every point held on its side of every box, the
+  // plan's homotopy class kept strictly; slower (rounds).
+  bool hold_homotopy = false;
   // Grow each point's obstacle margin so that the chord to its neighbours
   // keeps the margin (steering/obstacle_clearance.h). Off, sharp corners
   // are cut between points at the default mesh.
