@@ -44,7 +44,10 @@ cc_library(
     name = "inflated_obstacle",
     srcs = ["inflated_obstacle.cc"],
     hdrs = ["inflated_obstacle.h"],
-    deps = ["//third_party:eigen"],
+    deps = [
+        ":geometry",
+        "//third_party:eigen",
+    ],
 )
 
 # The broadphase: a uniform grid of cells listing the boxes that overlap them.

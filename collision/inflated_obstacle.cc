@@ -1,7 +1,8 @@
 #include "collision/inflated_obstacle.h"
 
 #include <algorithm>
-#include <utility>
+
+#include "collision/geometry.h"
 
 namespace kinoplan {
 
@@ -41,41 +42,11 @@ DistanceDerivatives InflatedObstacle::SignedDistance(const Eigen::Vector2d& p) c
   return d;
 }
 
-namespace {
-
-// Distance from q to the segment [a, b].
-double PointSegmentDistance(const Eigen::Vector2d& q, const Eigen::Vector2d& a,
-                            const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0 ? std::clamp((q - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + t * ab - q).norm();
-}
-
-// Whether [a, b] meets the closed box [lo, hi] (slab test).
-bool SegmentMeetsBox(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                     const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
-  double t0 = 0.0, t1 = 1.0;
-  for (int i = 0; i < 2; ++i) {
-    const double d = b[i] - a[i];
-    if (d == 0.0) {
-      if (a[i] < lo[i] || a[i] > hi[i]) return false;
-      continue;
-    }
-    double u = (lo[i] - a[i]) / d, v = (hi[i] - a[i]) / d;
-    if (u > v) std::swap(u, v);
-    t0 = std::max(t0, u);
-    t1 = std::min(t1, v);
-    if (t0 > t1) return false;
-  }
-  return true;
-}
-
-}  // namespace
-
 bool InflatedObstacle::Tunnels(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
-  if (kind == Kind::kDisc) return PointSegmentDistance(center, a, b) < 0.5 * radius;
-  if (!SegmentMeetsBox(a, b, lo, hi)) return false;
+  if (kind == Kind::kDisc) {
+    return PointSegmentDistanceSquared(center, a, b) < 0.25 * radius * radius;
+  }
+  if (!SegmentTouchesBox(a, b, lo, hi)) return false;
   for (int i = 0; i < 2; ++i) {
     if ((a[i] < lo[i] && b[i] > hi[i]) || (b[i] < lo[i] && a[i] > hi[i])) return true;
   }
