@@ -44,9 +44,9 @@ DistanceDerivatives InflatedObstacle::SignedDistance(const Eigen::Vector2d& p) c
 
 bool InflatedObstacle::Tunnels(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
   if (kind == Kind::kDisc) {
-    return PointSegmentDistanceSquared(center, a, b) < 0.25 * radius * radius;
+    return geometry::PointSegmentDistanceSquared(center, a, b) < 0.25 * radius * radius;
   }
-  if (!SegmentTouchesBox(a, b, lo, hi)) return false;
+  if (!geometry::SegmentTouchesBox(a, b, lo, hi)) return false;
   for (int i = 0; i < 2; ++i) {
     if ((a[i] < lo[i] && b[i] > hi[i]) || (b[i] < lo[i] && a[i] > hi[i])) return true;
   }
