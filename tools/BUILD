@@ -202,6 +202,7 @@ cc_library(
         "//planning:planner_registry",
         "//planning:refine",
         "//planning:setup",
+        "//planning:solution_check",
         "//third_party:absl_status",
         "//third_party:absl_strings",
         "//third_party:json",

@@ -6,6 +6,7 @@
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 #include "planning/planner.h"
+#include "planning/solution_check.h"
 #include "learning/car_model.h"
 
 namespace kinoplan {
@@ -74,6 +75,38 @@ absl::StatusOr<std::unique_ptr<PlanningSetup>> MakeToolSetup(const Scenario& sce
     o.model_dir = *shipped;
   }
   return MakePlanningSetup(scenario, o);
+}
+
+absl::StatusOr<PlanRun> RunPlan(PlanRequest request, const Scenario& scenario,
+                                const std::string& model_dir_flag, bool refine) {
+  if (absl::Status s = request.Validate(); !s.ok()) return s;
+  PlanRun run;
+  absl::StatusOr<std::unique_ptr<PlanningSetup>> setup = MakeToolSetup(scenario, model_dir_flag);
+  if (!setup.ok()) return absl::InvalidArgumentError(setup.status().message());
+  run.setup = *std::move(setup);
+  // Planners that refine each new best solution (fmt_pff) do so against the exact checker.
+  if (refine) request.config.refine_checker = &run.setup->exact_checker();
+  absl::StatusOr<std::unique_ptr<Planner>> planner = MakePlanner(request);
+  if (!planner.ok()) return absl::InvalidArgumentError(planner.status().message());
+  absl::StatusOr<PlanOutcome> outcome =
+      PlanAndRefine(*run.setup, **planner, request.MakeTermination(), refine);
+  if (!outcome.ok()) return absl::InternalError(outcome.status().message());
+  run.outcome = *std::move(outcome);
+  const PlannerResult& result = run.outcome.result;
+  if (result.status == PlannerStatus::kInvalidInput) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        scenario.path.empty() ? scenario.name : scenario.path, ": ", result.message));
+  }
+  if (result.solved()) {
+    run.check = CheckSolution(run.setup->problem(), run.setup->exact_checker(),
+                              run.outcome.solution(), run.outcome.cost());
+  }
+  run.result = ResultJson(request, scenario, run.outcome, run.check);
+  if (std::optional<nlohmann::json> capped =
+          RadiusCap(request.config, run.setup->problem().max_radius, result.radius)) {
+    run.result["radius_capped"] = *capped;
+  }
+  return run;
 }
 
 nlohmann::json TrajectoryJson(const Trajectory& traj) {

@@ -94,6 +94,24 @@ struct PlanOutcome {
 absl::StatusOr<PlanOutcome> PlanAndRefine(const PlanningSetup& setup, Planner& planner,
                                           const Termination& termination, bool refine);
 
+// One plan as //tools:plan makes it (the Python module makes the same): the
+// setup of `scenario` (MakeToolSetup with `model_dir_flag`), the planner of
+// `request` (with `refine`, planners that refine each new best do so
+// against the exact checker), PlanAndRefine, the independent check of what
+// the user gets, and its result.json (ResultJson, plus "radius_capped" when
+// a cap applied: RadiusCap).
+struct PlanRun {
+  std::unique_ptr<PlanningSetup> setup;
+  PlanOutcome outcome;
+  absl::Status check;     // CheckSolution of outcome.solution(); OK when not solved
+  nlohmann::json result;  // result.json
+};
+// InvalidArgument for bad input (the request, the setup, a scenario the
+// planner refuses: the message names it); Internal for what should never
+// happen (a refinement input the planner produced wrongly).
+absl::StatusOr<PlanRun> RunPlan(PlanRequest request, const Scenario& scenario,
+                                const std::string& model_dir_flag, bool refine);
+
 nlohmann::json TrajectoryJson(const Trajectory& traj);
 // result.json of one plan: `cost` and `solution` are the final ones
 // (PlanOutcome::cost / solution); `refinement` says what refinement did

@@ -90,46 +90,31 @@ int PlanMain(int argc, char** argv, const std::string& fixed_planner) {
 
   absl::StatusOr<Scenario> scenario = LoadScenario(scenario_path);
   if (!scenario.ok()) return Bad(std::string(scenario.status().message()));
-  absl::StatusOr<std::unique_ptr<PlanningSetup>> setup =
-      MakeToolSetup(*scenario, absl::GetFlag(FLAGS_model_dir));
-  if (!setup.ok()) return Bad(std::string(setup.status().message()));
-  // Planners that refine each new best solution (fmt_pff) do so against the exact checker.
-  if (absl::GetFlag(FLAGS_refine)) req.config.refine_checker = &(*setup)->exact_checker();
-  absl::StatusOr<std::unique_ptr<Planner>> planner = MakePlanner(req);
-  if (!planner.ok()) return Bad(std::string(planner.status().message()));
-
-  absl::StatusOr<PlanOutcome> outcome =
-      PlanAndRefine(**setup, **planner, req.MakeTermination(), absl::GetFlag(FLAGS_refine));
-  if (!outcome.ok()) {
-    return Bug(outcome.status().message());
+  const bool refine = absl::GetFlag(FLAGS_refine);
+  absl::StatusOr<PlanRun> run = RunPlan(req, *scenario, absl::GetFlag(FLAGS_model_dir), refine);
+  if (!run.ok()) {
+    return absl::IsInvalidArgument(run.status()) ? Bad(std::string(run.status().message()))
+                                                 : Bug(run.status().message());
   }
+  const PlanOutcome* outcome = &run->outcome;
+  const std::unique_ptr<PlanningSetup>& setup = run->setup;
   const PlannerResult& result = outcome->result;
-  if (result.status == PlannerStatus::kInvalidInput) {
-    return Bad(absl::StrCat(scenario_path, ": ", result.message));
-  }
-  // The independent check of what the user gets (refined or raw).
-  absl::Status check = absl::OkStatus();
-  if (result.solved()) {
-    check = CheckSolution((*setup)->problem(), (*setup)->exact_checker(), outcome->solution(),
-                          outcome->cost());
-  }
+  const absl::Status& check = run->check;
+  nlohmann::json& j = run->result;
 
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
   if (ec) return Bad(absl::StrCat("--out: cannot create ", out, ": ", ec.message()));
-  nlohmann::json j = ResultJson(req, *scenario, *outcome, check);
   // Caps are announced: a radius clamped by the steering's valid range
   // (problem.max_radius, a learned model's training range) or by
   // --max_radius, on stderr and in result.json ("radius_capped").
-  if (std::optional<nlohmann::json> capped =
-          RadiusCap(req.config, (*setup)->problem().max_radius, result.radius)) {
+  if (j.contains("radius_capped")) {
+    const nlohmann::json& capped = j["radius_capped"];
     std::cerr << "note: radius capped: "
-              << ((*capped)["requested"].is_null()
+              << (capped["requested"].is_null()
                       ? std::string("the FMT* rule's radius")
                       : absl::StrFormat("--radius=%g", req.config.radius))
-              << " -> " << result.radius << " by " << (*capped)["by"].get<std::string>()
-              << "\n";
-    j["radius_capped"] = *capped;
+              << " -> " << result.radius << " by " << capped["by"].get<std::string>() << "\n";
   }
   if (absl::Status s = WriteFileAtomically(out + "/result.json", j.dump(1) + "\n"); !s.ok()) {
     return Bad(std::string(s.message()));
@@ -141,7 +126,7 @@ int PlanMain(int argc, char** argv, const std::string& fixed_planner) {
                       outcome->cost(), outcome->total_s());
   if (refined) absl::StrAppendFormat(&title, "  (planner %.4g, refined)", result.cost);
   if (absl::Status s = WriteFileAtomically(
-          out + "/plan.svg", PlanSvg(*scenario, (*setup)->system(), result, title,
+          out + "/plan.svg", PlanSvg(*scenario, setup->system(), result, title,
                                      refined ? &outcome->solution() : nullptr));
       !s.ok()) {
     return Bad(std::string(s.message()));
