@@ -26,3 +26,9 @@ new_local_repository(
     build_file = "//third_party:eigen.BUILD",
     path = "/usr/include/eigen3",
 )
+
+# The system Python's headers (python3-dev) for the extension module //python:kinoplan.so;
+# pybind11's headers (pybind11-dev) are in /usr/include.
+load("//third_party:python.bzl", "python_headers")
+
+python_headers(name = "python_headers")

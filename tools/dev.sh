@@ -7,6 +7,9 @@
 #   tools/dev.sh bench   setup, then run every benchmark binary (-c opt, -march=native)
 #   tools/dev.sh fuzz [SECONDS]  setup + clang-14 and libFuzzer, then run each fuzz
 #                        harness SECONDS (default 60) on a copy of its corpus
+#   tools/dev.sh python [SCRIPT [ARGS]]  setup, build the Python module, then run
+#                        SCRIPT with Debian's python3 and the module on PYTHONPATH
+#                        (no SCRIPT: print the PYTHONPATH to use)
 #
 # Extra arguments after the command are passed to bazel (test, bench), to
 # the planner (demo) or to every fuzz harness (fuzz, after SECONDS).
@@ -25,6 +28,10 @@ PACKAGES=(
   libbenchmark-dev
   coinor-libipopt-dev    # Ipopt 3.11.9 with MUMPS
   nlohmann-json3-dev
+  python3-dev            # the Python module (//python:kinoplan.so) ...
+  pybind11-dev
+  python3-numpy
+  python3-matplotlib     # ... and its example
 )
 
 # Installs the Debian packages given that are missing.
@@ -148,6 +155,16 @@ case "$cmd" in
     setup
     fuzz "$@"
     ;;
+  python)
+    setup
+    bazel build //python:kinoplan.so >&2
+    pythonpath="$(bazel info bazel-bin 2>/dev/null)/python"
+    if (($# == 0)); then
+      echo "export PYTHONPATH=$pythonpath  # then: /usr/bin/python3 -c 'import kinoplan'"
+      exit 0
+    fi
+    PYTHONPATH="$pythonpath${PYTHONPATH:+:$PYTHONPATH}" exec /usr/bin/python3 "$@"
+    ;;
   bench)
     setup
     for b in "${BENCHMARKS[@]}"; do
@@ -158,7 +175,7 @@ case "$cmd" in
     done
     ;;
   *)
-    sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'
     exit 2
     ;;
 esac

@@ -1,0 +1,1 @@
+exports_files(["plan_and_plot.py"])

@@ -1,0 +1,44 @@
+# The `kinoplan` Python module (pybind11): bazel build //python:kinoplan.so,
+# then PYTHONPATH=bazel-bin/python /usr/bin/python3 -c "import kinoplan"
+# (tools/dev.sh python prints the PYTHONPATH). Built for and tested with
+# Debian's /usr/bin/python3 (third_party/python.bzl).
+
+cc_binary(
+    name = "kinoplan.so",
+    srcs = ["kinoplan_module.cc"],
+    copts = ["-fvisibility=hidden"],  # pybind11's recommendation
+    data = ["//models:car"],  # found beside the module (kinoplan.so.runfiles)
+    linkshared = True,
+    visibility = ["//visibility:public"],
+    deps = [
+        "//collision:scenario",
+        "//dynamics:trajectory",
+        "//learning:car_model",
+        "//planning:planner_registry",
+        "//planning:refine",
+        "//planning:setup",
+        "//planning:solution_check",
+        "//tools:plan_lib",
+        "@python_headers//:headers",
+    ],
+)
+
+sh_test(
+    name = "kinoplan_test",
+    size = "medium",
+    srcs = ["kinoplan_test.sh"],
+    args = [
+        "$(location :kinoplan.so)",
+        "$(location //tools:plan)",
+        "$(location //examples/python:plan_and_plot.py)",
+        "$(location :kinoplan_test.py)",
+    ],
+    data = [
+        ":kinoplan.so",
+        ":kinoplan_test.py",
+        "//data:scenarios",
+        "//examples/python:plan_and_plot.py",
+        "//models:car",
+        "//tools:plan",
+    ],
+)
