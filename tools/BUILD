@@ -99,8 +99,8 @@ kinoplan_tool(
 kinoplan_tool(
     name = "eval_controller",
     srcs = ["eval_controller.cc"],
+    data = ["//models:car"],  # the default of --model_dir
     numeric_flag = "count",
-    required = ["model_dir"],
     deps = [
         "//dynamics:kinematic_car",
         "//dynamics:running_cost",

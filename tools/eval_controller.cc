@@ -35,7 +35,8 @@
 #include "steering/learned_pff_steering.h"
 #include "tools/cli.h"
 
-ABSL_FLAG(std::string, model_dir, "", "model directory (controller.kpnn, cost_to_go.kpnn); was --model");
+ABSL_FLAG(std::string, model_dir, "",
+          "model directory (controller.kpnn, cost_to_go.kpnn; \"\": the shipped models); was --model");
 ABSL_FLAG(int, count, 1000, "initial states to roll out");
 ABSL_FLAG(uint64_t, seed, 1, "seed of the initial states");
 ABSL_FLAG(int, cost_count, 100, "of them, how many to compare with Ipopt's optimal cost");
@@ -79,7 +80,12 @@ Eigen::VectorXd MetaVector(const nlohmann::json& meta, const char* key,
 }
 
 int Run() {
-  const std::string dir = Resolve(absl::GetFlag(FLAGS_model_dir));
+  std::string dir = Resolve(absl::GetFlag(FLAGS_model_dir));
+  if (dir.empty()) {  // the shipped models (//models:car), as //tools:plan
+    absl::StatusOr<std::string> shipped = FindShippedCarModels();
+    if (!shipped.ok()) return BadInput(absl::StrCat("--model_dir: ", shipped.status().message()));
+    dir = *shipped;
+  }
   const int count = absl::GetFlag(FLAGS_count);
   const int cost_count = std::min(count, absl::GetFlag(FLAGS_cost_count));
   const double tolerance = absl::GetFlag(FLAGS_tolerance);
@@ -207,8 +213,7 @@ int Run() {
 
 int main(int argc, char** argv) {
   kinoplan::ToolSpec spec;
-  spec.usage = "eval_controller --model_dir=DIR [--count=N] [--seed=S] [--cost_count=M]";
-  spec.required = {"model_dir"};
+  spec.usage = "eval_controller [--model_dir=DIR] [--count=N] [--seed=S] [--cost_count=M]";
   spec.renamed = {{"model", "model_dir"}};
   kinoplan::InitTool(argc, argv, spec);
   return kinoplan::Run();

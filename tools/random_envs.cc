@@ -260,6 +260,9 @@ int Run(int argc, char** argv) {
   const int grid = absl::GetFlag(FLAGS_grid);
   if (grid < 1 || grid > 10) return Bad(absl::StrCat("--grid: must be in [1, 10], got ", grid));
   const std::string out = ResolveUserPath(absl::GetFlag(FLAGS_out));
+  // The files name --out as the user gave it (relative to the checkout for
+  // `bazel run`), never one machine's absolute path.
+  const std::string out_as_given = absl::GetFlag(FLAGS_out);
   if (out.empty()) return Bad("--out is required");
   const std::string model_dir = absl::GetFlag(FLAGS_model_dir);
 
@@ -372,7 +375,7 @@ int Run(int argc, char** argv) {
                           "--scenario=%s/scenarios/env_%03d.json "
                           "--planner=%s --samples=%d --seed=%d --refine=%s "
                           "--out=out/env_%03d",
-                          out, r.index, req.planner, req.config.samples, r.planner_seed,
+                          out_as_given, r.index, req.planner, req.config.samples, r.planner_seed,
                           absl::GetFlag(FLAGS_refine) ? "true" : "false", r.index)},
          {"reason", r.solved ? "solution check: " + r.check_message : r.planner_message}});
   }
@@ -392,7 +395,7 @@ int Run(int argc, char** argv) {
   line["planner"] = req.planner;
   line["samples"] = req.config.samples;
   line["seed"] = seed;
-  line["out"] = out;
+  line["out"] = out_as_given;
 
   nlohmann::json summary = line;
   summary["format"] = "kinoplan.random_envs/1";
@@ -420,7 +423,8 @@ int Run(int argc, char** argv) {
   summary["rerun"] = absl::StrFormat(
       "bazel run -c opt //tools:plan -- --scenario=%s/scenarios/env_NNN.json --planner=%s "
       "--samples=%d --seed=<planner_seed of envs.csv> --refine=%s --out=out/env_NNN",
-      out, req.planner, req.config.samples, absl::GetFlag(FLAGS_refine) ? "true" : "false");
+      out_as_given, req.planner, req.config.samples,
+      absl::GetFlag(FLAGS_refine) ? "true" : "false");
   if (!write("summary.json", summary.dump(2) + "\n")) return 2;
   const std::string title =
       absl::StrFormat("%s, %s n=%d: %d/%d random environments solved (seed %d)", env.system,
