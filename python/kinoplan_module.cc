@@ -189,7 +189,7 @@ PlanResult Plan(const Scenario& scenario, const std::string& planner, int sample
   req.config.seed = seed;
   req.config.radius = radius;
   req.time_limit_s = time_limit.value_or(std::numeric_limits<double>::infinity());
-  const std::string dir = ModelDir(model_dir);
+  const std::string dir = SystemNeedsModelDir(scenario.system) ? ModelDir(model_dir) : "";
   absl::StatusOr<PlanRun> run;
   PlanResult out;
   {
