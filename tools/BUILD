@@ -1,5 +1,6 @@
 # tools/: the command lines. The only package that reads flags or prints for
 # people. Each tool owns one section below; keep edits inside your section.
+load("//fuzz:fuzz.bzl", "kinoplan_fuzz_harness")
 load("//tools:tool.bzl", "kinoplan_tool")
 
 package(default_visibility = ["//visibility:public"])
@@ -18,6 +19,40 @@ cc_library(
     hdrs = ["cli.h"],
     deps = [
         "//third_party:absl_flags",
+        "//third_party:absl_strings",
+    ],
+)
+
+# The values of the list and number flags (--from, --samples_list,
+# --planners, --x_range, --shard, ...): one grammar for every tool.
+cc_library(
+    name = "flag_values",
+    srcs = ["flag_values.cc"],
+    hdrs = ["flag_values.h"],
+    deps = [
+        "//third_party:absl_status",
+        "//third_party:absl_strings",
+    ],
+)
+
+cc_test(
+    name = "flag_values_test",
+    size = "small",
+    srcs = ["flag_values_test.cc"],
+    deps = [
+        ":flag_values",
+        "//third_party:gtest_main",
+    ],
+)
+
+# Fuzzing (issue 10; fuzz/harness.h): the flag values. `tools/dev.sh fuzz`
+# runs :flag_values_fuzzer; :flag_values_fuzz_replay_test replays the corpus.
+kinoplan_fuzz_harness(
+    name = "flag_values",
+    src = "fuzz/flag_values_fuzzer.cc",
+    corpus = "fuzz/corpus/flag_values",
+    deps = [
+        ":flag_values",
         "//third_party:absl_strings",
     ],
 )
@@ -56,6 +91,7 @@ kinoplan_tool(
         "to",
     ],
     deps = [
+        ":flag_values",
         "//dynamics:double_integrator",
         "//dynamics:running_cost",
         "//steering",
@@ -85,6 +121,7 @@ kinoplan_tool(
         "out",
     ],
     deps = [
+        ":flag_values",
         "//learning:car_model",
         "//learning:dataset",
         "//learning:mlp",
@@ -121,6 +158,7 @@ kinoplan_tool(
     numeric_flag = "count",
     required = ["out"],
     deps = [
+        ":flag_values",
         "//dynamics:kinematic_car",
         "//dynamics:running_cost",
         "//learning:dataset",
@@ -261,6 +299,7 @@ kinoplan_tool(
         "out",
     ],
     deps = [
+        ":flag_values",
         ":cli",
         ":plan_lib",
         ":svg",

@@ -49,16 +49,14 @@
 #include <nlohmann/json.hpp>
 
 #include "absl/flags/flag.h"
-#include "absl/strings/ascii.h"
-#include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
-#include "absl/strings/str_split.h"
 #include "dynamics/kinematic_car.h"
 #include "dynamics/running_cost.h"
 #include "learning/dataset.h"
 #include "steering/ipopt_collocation.h"
 #include "tools/cli.h"
+#include "tools/flag_values.h"
 
 ABSL_FLAG(std::string, system, "kinematic_car", "System: only kinematic_car");
 ABSL_FLAG(int64_t, count, 10400, "Trajectories in the whole set (attempted)");
@@ -98,22 +96,11 @@ std::string ResolvePath(const std::string& path) {
   return std::string(wd) + "/" + path;
 }
 
-bool ParseNumber(absl::string_view s, double* v) {
-  s = absl::StripAsciiWhitespace(s);
-  if (s == "pi") return *v = M_PI, true;
-  if (s == "-pi") return *v = -M_PI, true;
-  return absl::SimpleAtod(s, v) && std::isfinite(*v);
-}
-
-// "lo,hi" with lo <= hi.
+// "lo,hi" with lo <= hi (tools/flag_values.h); exits 2 otherwise.
 std::pair<double, double> ParseRange(const std::string& flag, const std::string& text) {
-  std::vector<std::string> parts = absl::StrSplit(text, ',');
-  double lo, hi;
-  if (parts.size() != 2 || !ParseNumber(parts[0], &lo) || !ParseNumber(parts[1], &hi) ||
-      lo > hi) {
-    Usage(absl::StrCat("--", flag, "='", text, "' must be lo,hi with lo <= hi"));
-  }
-  return {lo, hi};
+  absl::StatusOr<Interval> r = ParseInterval(flag, text);
+  if (!r.ok()) Usage(std::string(r.status().message()));
+  return {r->lo, r->hi};
 }
 
 // SplitMix64: decorrelates (seed, index) into a generator seed.
@@ -288,14 +275,9 @@ int Run() {
   if (count < 0) Usage("--count must be >= 0");
   const std::string out = ResolvePath(absl::GetFlag(FLAGS_out));
   if (out.empty() && absl::GetFlag(FLAGS_explain) < 0) Usage("--out is required");
-  int shard = 0, shards = 1;
-  {
-    std::vector<std::string> p = absl::StrSplit(absl::GetFlag(FLAGS_shard), '/');
-    if (p.size() != 2 || !absl::SimpleAtoi(p[0], &shard) || !absl::SimpleAtoi(p[1], &shards) ||
-        shards < 1 || shard < 0 || shard >= shards) {
-      Usage(absl::StrCat("--shard='", absl::GetFlag(FLAGS_shard), "' must be i/n, 0 <= i < n"));
-    }
-  }
+  absl::StatusOr<Shard> parsed_shard = ParseShard("shard", absl::GetFlag(FLAGS_shard));
+  if (!parsed_shard.ok()) Usage(std::string(parsed_shard.status().message()));
+  const int shard = parsed_shard->index, shards = parsed_shard->count;
   int workers = absl::GetFlag(FLAGS_workers);
   if (workers < 0) Usage("--workers must be >= 0");
   if (workers == 0) workers = std::max<int>(1, static_cast<int>(::sysconf(_SC_NPROCESSORS_ONLN)));

@@ -22,11 +22,8 @@
 #include "absl/flags/flag.h"
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
-#include "absl/strings/ascii.h"
-#include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
-#include "absl/strings/str_split.h"
 #include "absl/strings/string_view.h"
 #include "dynamics/double_integrator.h"
 #include "dynamics/running_cost.h"
@@ -34,6 +31,7 @@
 #include "steering/double_integrator_steering.h"
 #include "steering/steering.h"
 #include "tools/cli.h"
+#include "tools/flag_values.h"
 
 // Strings throughout, parsed here, so that every bad value exits 2.
 ABSL_FLAG(std::string, system, "", "system to steer; only double_integrator_2d");
@@ -45,36 +43,6 @@ ABSL_FLAG(std::string, time_weight, "1", "w_t > 0, the cost per second");
 
 namespace kinoplan {
 namespace {
-
-// Comma-separated finite numbers; exactly one of `counts` of them.
-absl::StatusOr<std::vector<double>> ParseNumbers(const std::string& flag,
-                                                 const std::string& text,
-                                                 const std::vector<size_t>& counts) {
-  std::vector<double> out;
-  if (!absl::StripAsciiWhitespace(text).empty()) {
-    for (absl::string_view piece : absl::StrSplit(text, ',')) {
-      double v = 0.0;
-      if (!absl::SimpleAtod(absl::StripAsciiWhitespace(piece), &v)) {
-        return absl::InvalidArgumentError(
-            absl::StrCat("--", flag, ": '", piece, "' is not a number"));
-      }
-      if (!std::isfinite(v)) {
-        return absl::InvalidArgumentError(
-            absl::StrCat("--", flag, ": '", piece, "' is not finite"));
-      }
-      out.push_back(v);
-    }
-  }
-  bool count_ok = false;
-  for (size_t c : counts) count_ok |= out.size() == c;
-  if (!count_ok) {
-    return absl::InvalidArgumentError(absl::StrCat("--", flag, ": expected ",
-                                                   absl::StrJoin(counts, " or "),
-                                                   " comma-separated numbers, got ",
-                                                   out.size(), " ('", text, "')"));
-  }
-  return out;
-}
 
 struct Request {
   bool full = true;
@@ -97,18 +65,18 @@ absl::StatusOr<Request> ParseRequest() {
   }
   req.full = mode == "full";
   absl::StatusOr<std::vector<double>> from =
-      ParseNumbers("from", absl::GetFlag(FLAGS_from), {4});
+      ParseNumberList("from", absl::GetFlag(FLAGS_from), {4});
   if (!from.ok()) return from.status();
   req.from = Eigen::Map<const Eigen::Vector4d>(from->data());
   absl::StatusOr<std::vector<double>> to =
-      ParseNumbers("to", absl::GetFlag(FLAGS_to), {req.full ? size_t{4} : size_t{2}});
+      ParseNumberList("to", absl::GetFlag(FLAGS_to), {req.full ? size_t{4} : size_t{2}});
   if (!to.ok()) return to.status();
   req.to = *to;
   absl::StatusOr<std::vector<double>> r =
-      ParseNumbers("control_weight", absl::GetFlag(FLAGS_control_weight), {2});
+      ParseNumberList("control_weight", absl::GetFlag(FLAGS_control_weight), {2});
   if (!r.ok()) return r.status();
   absl::StatusOr<std::vector<double>> w =
-      ParseNumbers("time_weight", absl::GetFlag(FLAGS_time_weight), {1});
+      ParseNumberList("time_weight", absl::GetFlag(FLAGS_time_weight), {1});
   if (!w.ok()) return w.status();
   for (int i = 0; i < 2; ++i) {
     if (!((*r)[i] > 0.0)) {

@@ -22,16 +22,15 @@
 
 #include "absl/flags/flag.h"
 #include "absl/status/status.h"
-#include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
-#include "absl/strings/str_split.h"
 #include "learning/car_model.h"
 #include "learning/dataset.h"
 #include "learning/mlp.h"
 #include "learning/trainer.h"
 #include "nlohmann/json.hpp"
 #include "tools/cli.h"
+#include "tools/flag_values.h"
 
 ABSL_FLAG(std::string, dataset, "", "optimal-trajectory data set (kinoplan-dataset file)");
 ABSL_FLAG(std::string, out, "", "output model directory (created if missing)");
@@ -64,18 +63,11 @@ std::string Resolve(const std::string& path) {
   return absl::StrCat(wd, "/", path);
 }
 
+// Hidden layer widths, each in [1, 4096] (tools/flag_values.h).
 absl::StatusOr<std::vector<int>> ParseWidths(const std::string& flag, const std::string& s) {
-  std::vector<int> out;
-  for (absl::string_view part : absl::StrSplit(s, ',', absl::SkipEmpty())) {
-    int n;
-    if (!absl::SimpleAtoi(part, &n) || n < 1 || n > 4096) {
-      return absl::InvalidArgumentError(
-          absl::StrCat("--", flag, ": '", part, "' is not a layer width in [1, 4096]"));
-    }
-    out.push_back(n);
-  }
-  if (out.empty()) return absl::InvalidArgumentError(absl::StrCat("--", flag, ": empty"));
-  return out;
+  absl::StatusOr<std::vector<int64_t>> w = ParseIntList(flag, s, {1, 4096, "a layer width"});
+  if (!w.ok()) return w.status();
+  return std::vector<int>(w->begin(), w->end());
 }
 
 std::string FormatSeconds(double s) {
