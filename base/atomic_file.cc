@@ -1,12 +1,12 @@
 #include "base/atomic_file.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 
 #include "absl/strings/str_cat.h"
 
@@ -37,17 +37,52 @@ absl::Status WriteFileAtomically(const std::string& path, absl::string_view cont
   return absl::OkStatus();
 }
 
-absl::StatusOr<std::string> ReadFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    return absl::NotFoundError(absl::StrCat(path, ": cannot open: ", std::strerror(errno)));
+absl::StatusOr<std::string> ReadFile(const std::string& path, int64_t max_bytes,
+                                     absl::string_view what) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) {
+    const int err = errno;
+    const std::string m = absl::StrCat(path, ": cannot open: ", std::strerror(err));
+    if (err == ENOENT || err == ENOTDIR) return absl::NotFoundError(m);
+    if (err == EACCES || err == EPERM) return absl::PermissionDeniedError(m);
+    return absl::UnavailableError(m);
   }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) {
-    return absl::UnavailableError(absl::StrCat(path, ": read failed"));
+  const auto too_large = [&](int64_t size) {
+    return absl::InvalidArgumentError(absl::StrCat(path, ": ", size, " bytes, more than the ",
+                                                   max_bytes, "-byte limit",
+                                                   what.empty() ? "" : " of ", what));
+  };
+  struct stat st;
+  if (::fstat(fd, &st) == 0) {
+    if (S_ISDIR(st.st_mode)) {
+      ::close(fd);
+      return absl::InvalidArgumentError(absl::StrCat(path, ": is a directory, not a file"));
+    }
+    if (S_ISREG(st.st_mode) && st.st_size > max_bytes) {
+      ::close(fd);
+      return too_large(st.st_size);
+    }
   }
-  return ss.str();
+  std::string out;
+  char buf[1 << 16];
+  for (;;) {
+    const ssize_t got = ::read(fd, buf, sizeof buf);
+    if (got < 0 && errno == EINTR) continue;
+    if (got < 0) {
+      const int err = errno;
+      ::close(fd);
+      return absl::UnavailableError(absl::StrCat(path, ": read failed: ", std::strerror(err)));
+    }
+    if (got == 0) break;
+    // A file that grows while read, or one that is not a regular file.
+    if (static_cast<int64_t>(out.size()) + got > max_bytes) {
+      ::close(fd);
+      return too_large(static_cast<int64_t>(out.size()) + got);
+    }
+    out.append(buf, static_cast<size_t>(got));
+  }
+  ::close(fd);
+  return out;
 }
 
 }  // namespace kinoplan

@@ -10,6 +10,8 @@
 #ifndef KINOPLAN_BASE_ATOMIC_FILE_H_
 #define KINOPLAN_BASE_ATOMIC_FILE_H_
 
+#include <cstdint>
+#include <limits>
 #include <string>
 
 #include "absl/status/status.h"
@@ -20,8 +22,16 @@ namespace kinoplan {
 
 absl::Status WriteFileAtomically(const std::string& path, absl::string_view contents);
 
-// Reads the whole file; NotFound / Unavailable name the path and the reason.
-absl::StatusOr<std::string> ReadFile(const std::string& path);
+// Reads the whole file. Every refusal names the path and the reason, each
+// case its own: NotFound "cannot open: No such file or directory",
+// PermissionDenied "cannot open: Permission denied", InvalidArgument "is a
+// directory, not a file", InvalidArgument "<N> bytes, more than the
+// <max_bytes>-byte limit[ of <what>]" (checked before reading a regular
+// file, and while reading anything else), Unavailable for another open or
+// read error.
+absl::StatusOr<std::string> ReadFile(
+    const std::string& path, int64_t max_bytes = std::numeric_limits<int64_t>::max(),
+    absl::string_view what = "");
 
 }  // namespace kinoplan
 

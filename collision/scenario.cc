@@ -530,6 +530,24 @@ absl::StatusOr<Scenario> FromJson(const Json& root, const Reader& rd) {
                                      "), got ", s.workspace_max[i]));
       }
     }
+    for (int i = 0; i < 2; ++i) {
+      const double extent = s.workspace_max[i] - s.workspace_min[i];
+      if (extent > kMaxWorkspaceExtent) {
+        return rd.Error(Index("workspace.max", i),
+                        absl::StrCat("the workspace spans ", extent, " m along axis ", i,
+                                     ", more than the ", kMaxWorkspaceExtent,
+                                     " m limit on a workspace side"));
+      }
+      for (const auto& [field, v] :
+           {std::pair<const char*, double>{"workspace.min", s.workspace_min[i]},
+            {"workspace.max", s.workspace_max[i]}}) {
+        if (std::abs(v) > kMaxWorkspaceCoordinate) {
+          return rd.Error(Index(field, i),
+                          absl::StrCat("must be within +-", kMaxWorkspaceCoordinate,
+                                       " m (the limit on workspace coordinates), got ", v));
+        }
+      }
+    }
   }
 
   // robot_radius (optional)
@@ -545,6 +563,10 @@ absl::StatusOr<Scenario> FromJson(const Json& root, const Reader& rd) {
   KINOPLAN_RETURN_IF_ERROR(rd.Member(root, "", "obstacles", true, &j));
   if (!j->is_array()) {
     return rd.Error("obstacles", absl::StrCat("expected an array, got ", TypeName(*j)));
+  }
+  if (j->size() > static_cast<size_t>(kMaxScenarioObstacles)) {
+    return rd.Error("obstacles", absl::StrCat(j->size(), " obstacles, more than the limit of ",
+                                              kMaxScenarioObstacles));
   }
   s.obstacles.resize(j->size());
   for (std::size_t i = 0; i < j->size(); ++i) {
@@ -665,6 +687,11 @@ int ControlDimOf(absl::string_view system) {
 
 absl::StatusOr<Scenario> ParseScenario(absl::string_view json_text,
                                        absl::string_view source_name) {
+  if (static_cast<int64_t>(json_text.size()) > kMaxScenarioBytes) {
+    return absl::InvalidArgumentError(absl::StrCat(source_name, ": ", json_text.size(),
+                                                   " bytes, more than the ", kMaxScenarioBytes,
+                                                   "-byte limit of a scenario file"));
+  }
   CheckingSax sax;
   const bool ok =
       Json::sax_parse(json_text.begin(), json_text.end(), &sax, Json::input_format_t::json,
@@ -692,7 +719,7 @@ absl::StatusOr<Scenario> ParseScenario(absl::string_view json_text,
 }
 
 absl::StatusOr<Scenario> LoadScenario(const std::string& path) {
-  absl::StatusOr<std::string> text = ReadFile(path);
+  absl::StatusOr<std::string> text = ReadFile(path, kMaxScenarioBytes, "a scenario file");
   if (!text.ok()) return text.status();
   absl::StatusOr<Scenario> s = ParseScenario(*text, path);
   if (s.ok()) s->path = path;

@@ -28,7 +28,8 @@
 // than `tolerance` from goal.position or not a free point,
 // a negative time weight, a non-positive control weight, and limits with
 // lo > hi, the wrong number of pairs, or a start / goal velocity outside
-// them.
+// them; and the resource limits below (file size, obstacle count,
+// workspace extent).
 //
 // Both known systems have 4 states and 2 controls, and their position (the
 // partial state) is state[0..1]: double_integrator_2d [px, py, vx, vy] with
@@ -37,6 +38,7 @@
 #define KINOPLAN_COLLISION_SCENARIO_H_
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <variant>
@@ -83,7 +85,31 @@ struct Scenario {
   std::vector<std::array<double, 2>> control_limits;     // `limits.control`, empty if absent
 };
 
+// Resource limits (README "Reliability"; issue 10): beyond them a scenario
+// is refused with InvalidArgument naming the file, the field and the limit,
+// so that no file can make the loader, the collision checker or a planner
+// eat the machine or answer nonsense.
+//  - The file / text: at most kMaxScenarioBytes (16 MiB; a 100,000-obstacle
+//    scenario written by ScenarioToJson is about 9 MB). LoadScenario checks
+//    the size before reading.
+inline constexpr int64_t kMaxScenarioBytes = int64_t{16} << 20;
+//  - `obstacles`: at most kMaxScenarioObstacles (100,000; 240,000 tiny
+//    circles took 3.1 s and 174 MB to plan 300 samples, most of it loading).
+inline constexpr int kMaxScenarioObstacles = 100000;
+//  - `workspace`: each side at most kMaxWorkspaceExtent metres (10 km, 500x
+//    the shipped 20 m workspaces) and every coordinate within
+//    +-kMaxWorkspaceCoordinate (1000 km). The FMT* radius grows with the
+//    workspace (r ~ sqrt(area / n)): a 10^7 m workspace gave a 9-node tree
+//    with r = 1.3e6 m for fmt_pff at n = 1000, a "solution" of cost 5223
+//    that no sampling resolution backs; and far from the origin the grid
+//    and checker tolerances (1e-9 x the coordinate scale) lose metres.
+inline constexpr double kMaxWorkspaceExtent = 1e4;
+inline constexpr double kMaxWorkspaceCoordinate = 1e6;
+
 // Reads and validates a scenario file; Scenario::path is set to `path`.
+// A path that is missing, unreadable, a directory or larger than
+// kMaxScenarioBytes is refused with its own message (base/atomic_file.h
+// ReadFile), before any JSON is read.
 absl::StatusOr<Scenario> LoadScenario(const std::string& path);
 
 // Validates `json_text`; `source_name` starts every error message (a file

@@ -1,6 +1,7 @@
 #include "collision/scenario.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -414,6 +415,65 @@ TEST(ScenarioTest, DeepNestingIsRefusedNamingTheField) {
   text = "{\"format\": \"kinoplan.scenario/1\", \"name\": ";
   text += std::string(31, '[') + std::string(31, ']') + "}";
   ExpectRejected(text, {"bad.json: name: expected a string, got an array"});
+}
+
+// Resource limits (scenario.h, README "Reliability"; issue 10).
+TEST(ScenarioTest, TextLargerThanTheLimitIsRefusedAndTheLimitItselfIsRead) {
+  std::string text = Base().dump();
+  ASSERT_LT(text.size(), static_cast<size_t>(kMaxScenarioBytes));
+  text += std::string(kMaxScenarioBytes - text.size(), ' ');
+  ExpectAccepted(Json::parse(text));
+  EXPECT_TRUE(ParseScenario(text, "good.json").ok());
+  text += ' ';
+  ExpectRejected(text, {"bad.json: 16777217 bytes, more than the 16777216-byte limit of a "
+                        "scenario file"});
+}
+
+TEST(ScenarioTest, FilesLargerThanTheLimitDirectoriesAndMissingFilesHaveTheirOwnMessages) {
+  const std::string dir = std::getenv("TEST_TMPDIR") ? std::getenv("TEST_TMPDIR") : "/tmp";
+  const std::string big = dir + "/big.json";
+  ASSERT_TRUE(WriteFileAtomically(big, std::string(kMaxScenarioBytes + 1, ' ')).ok());
+  absl::StatusOr<Scenario> s = LoadScenario(big);
+  EXPECT_EQ(s.status().message(),
+            big + ": 16777217 bytes, more than the 16777216-byte limit of a scenario file");
+  s = LoadScenario(dir);
+  EXPECT_EQ(s.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(s.status().message(), dir + ": is a directory, not a file");
+  s = LoadScenario(dir + "/missing.json");
+  EXPECT_EQ(s.status().code(), absl::StatusCode::kNotFound);
+  EXPECT_EQ(s.status().message(), dir + "/missing.json: cannot open: No such file or directory");
+}
+
+TEST(ScenarioTest, ObstacleCountIsCapped) {
+  Json j = Base();
+  j["obstacles"] = Json::array();
+  // Points (radius 0) on a grid in [5, 15]^2, clear of start (1, 1) and goal (19, 19).
+  for (int i = 0; i < kMaxScenarioObstacles; ++i) {
+    j["obstacles"].push_back(
+        {{"circle", {{"center", {5 + (i % 400) * 0.025, 5 + (i / 400) * 0.04}}, {"radius", 0}}}});
+  }
+  absl::StatusOr<Scenario> s = ParseScenario(j.dump(), "good.json");
+  ASSERT_TRUE(s.ok()) << s.status();
+  EXPECT_EQ(s->obstacles.size(), static_cast<size_t>(kMaxScenarioObstacles));
+  j["obstacles"].push_back(j["obstacles"][0]);
+  ExpectRejected(j, {"bad.json: obstacles: 100001 obstacles, more than the limit of 100000"});
+}
+
+TEST(ScenarioTest, WorkspaceExtentAndCoordinatesAreCapped) {
+  Json j = Base();
+  j["workspace"]["max"] = {kMaxWorkspaceExtent, 20};
+  ExpectAccepted(j);
+  j["workspace"]["max"] = {1e7, 20};
+  ExpectRejected(j, {"bad.json: workspace.max[0]: the workspace spans 1e+07 m along axis 0, "
+                     "more than the 10000 m limit on a workspace side"});
+  j = Base();
+  j["workspace"]["max"] = {20, 20 + kMaxWorkspaceExtent};
+  ExpectRejected(j, {"bad.json: workspace.max[1]: the workspace spans 10020 m along axis 1"});
+  j = Base();
+  j["workspace"]["min"] = {-1.5e6, 0};
+  j["workspace"]["max"] = {-1.5e6 + 20, 20};
+  ExpectRejected(j, {"bad.json: workspace.min[0]: must be within +-1e+06 m (the limit on "
+                     "workspace coordinates), got -1.5e+06"});
 }
 
 TEST(ScenarioTest, RejectsNegativeRadii) {

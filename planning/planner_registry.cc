@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
 #include "planning/fmt_pff.h"
 #include "planning/fmt_star.h"
 #include "planning/kino_rrt_star.h"
@@ -105,9 +106,25 @@ absl::Status CheckPlannerName(absl::string_view name) {
       absl::StrCat("unknown planner \"", name, "\" (", PlannerNameList(), ")"));
 }
 
+std::string SampleBudgetNote() {
+  return absl::StrCat("the ", kPlannerMemoryBudgetBytes >> 30, " GiB memory budget of a run at ~",
+                      kPlannerBytesPerSample >> 10, " KB per sample, README \"Reliability\"");
+}
+
+absl::Status CheckSampleBudget(int64_t samples) {
+  if (samples <= kMaxPlannerSamples) return absl::OkStatus();
+  const double gb = static_cast<double>(samples) * kPlannerBytesPerSample / 1e9;
+  return absl::InvalidArgumentError(
+      absl::StrFormat("%d would need about %.1f GB, more than %s: at most %d", samples, gb,
+                      SampleBudgetNote(), kMaxPlannerSamples));
+}
+
 absl::StatusOr<std::unique_ptr<Planner>> MakePlanner(absl::string_view name,
                                                      const PlannerConfig& config) {
   if (absl::Status s = CheckPlannerName(name); !s.ok()) return s;
+  if (absl::Status s = CheckSampleBudget(config.samples); !s.ok()) {
+    return absl::InvalidArgumentError(absl::StrCat("samples: ", s.message()));
+  }
   return FindPlanner(name)->make(config);
 }
 

@@ -49,6 +49,28 @@ struct PlannerConfig {
   const CollisionChecker* refine_checker = nullptr;
 };
 
+// The memory budget of one planner run (README "Reliability"; issue 10).
+// A run keeps, per sample (Kino-RRT*: per iteration that adds a node), the
+// sample, its tree node with its edge trajectory, and its cached
+// neighbourhood, whose size grows like log n: measured peak resident memory
+// of `plan --planner=fmt_pff --refine=false` on di_forest is 11 MB at
+// n = 300, 92 MB at n = 10,000 and 617 MB at n = 40,000 (about 15 KB per
+// sample). The budget is 4 GiB: at most kMaxPlannerSamples samples or
+// iterations, refused beyond (the old behaviour, `--samples=100000000`,
+// ran for hours towards ~1.5 TB until the machine killed it).
+inline constexpr int64_t kPlannerMemoryBudgetBytes = int64_t{4} << 30;
+inline constexpr int64_t kPlannerBytesPerSample = 16 << 10;  // measured, rounded up
+inline constexpr int kMaxPlannerSamples =
+    static_cast<int>(kPlannerMemoryBudgetBytes / kPlannerBytesPerSample);  // 262,144
+
+// OK when `samples` (a sample count or Kino-RRT* iteration count) is within
+// the budget; otherwise InvalidArgument "<samples> would need about <GB> GB
+// at ~16 KB per sample, more than the 4 GiB memory budget of a run: at most
+// 262144 (README \"Reliability\")", for the caller to prefix with its field.
+absl::Status CheckSampleBudget(int64_t samples);
+// The same text, for a flag parser's range (tools/flag_values.h IntRange).
+std::string SampleBudgetNote();
+
 struct PlannerEntry {
   const char* name;         // Planner::name() of what `make` returns
   const char* description;  // one line, for help texts
@@ -74,6 +96,7 @@ absl::Status CheckPlannerName(absl::string_view name);
 
 // CheckPlannerName's InvalidArgument for an unknown name; the options'
 // InvalidArgument for a bad config.
+// config.samples beyond kMaxPlannerSamples is refused ("samples: ...").
 absl::StatusOr<std::unique_ptr<Planner>> MakePlanner(absl::string_view name,
                                                      const PlannerConfig& config);
 

@@ -13,8 +13,9 @@
 //    wall-clock budget --time_limit (the same for every anytime planner;
 //    0 = none) and contributes its anytime log: a curve. Its samples:
 //    Kino-RRT*'s iterations = --rrt_iterations (default: 4000 without a
-//    time limit, 10^7 with one, so the time is the budget); fmt_pff's first
-//    batch = the smallest of --samples_list (batches double from there).
+//    time limit, kMaxPlannerSamples = 262,144, the memory budget, with one);
+//    fmt_pff's first batch = the smallest of --samples_list (batches double
+//    from there).
 //  - --refine: every solution is also refined with planning/refine.h's
 //    RefinePlan, a series "<planner>+refine" (time = the planner's + the
 //    refinement's; an anytime planner's final solution gives one point per
@@ -53,17 +54,16 @@
 #include "absl/flags/flag.h"
 #include "absl/flags/parse.h"
 #include "absl/flags/usage.h"
-#include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
-#include "absl/strings/str_split.h"
 #include "base/atomic_file.h"
 #include "collision/scenario.h"
 #include "planning/planner_registry.h"
 #include "planning/refine.h"
 #include "planning/solution_check.h"
 #include "tools/cli.h"
+#include "tools/flag_values.h"
 #include "tools/plan_lib.h"
 #include "tools/svg.h"
 
@@ -73,7 +73,7 @@ ABSL_FLAG(std::string, planners, "",
 ABSL_FLAG(int, seeds, 10, "seeds 1..K");
 ABSL_FLAG(std::string, samples_list, "250,500,1000,2000,4000", "FMT* sample counts");
 ABSL_FLAG(int, rrt_iterations, 0,
-          "Kino-RRT* iterations per seed (0: 4000 without --time_limit, 10^7 with it)");
+          "Kino-RRT* iterations per seed (0: 4000 without --time_limit, 262144 with it)");
 ABSL_FLAG(double, time_limit, 2.0,
           "wall-clock budget [s] of every anytime planner per run (0 = none)");
 ABSL_FLAG(bool, refine, false, "also refine every solution (series <planner>+refine)");
@@ -203,16 +203,16 @@ int CompareMain(int argc, char** argv) {
   }
   int rrt_iterations = absl::GetFlag(FLAGS_rrt_iterations);
   if (rrt_iterations < 0) return Bad("--rrt_iterations: must be >= 0 (0 = the default)");
-  if (rrt_iterations == 0) rrt_iterations = time_limit > 0 ? 10000000 : 4000;
-  const bool refine = absl::GetFlag(FLAGS_refine);
-  std::vector<int> sample_counts;
-  for (absl::string_view s : absl::StrSplit(absl::GetFlag(FLAGS_samples_list), ',')) {
-    int n;
-    if (!absl::SimpleAtoi(s, &n) || n < 1) {
-      return Bad(absl::StrCat("--samples_list: \"", s, "\" is not a positive integer"));
-    }
-    sample_counts.push_back(n);
+  if (rrt_iterations == 0) rrt_iterations = time_limit > 0 ? kMaxPlannerSamples : 4000;
+  if (absl::Status s = CheckSampleBudget(rrt_iterations); !s.ok()) {
+    return Bad(absl::StrCat("--rrt_iterations: ", s.message()));
   }
+  const bool refine = absl::GetFlag(FLAGS_refine);
+  absl::StatusOr<std::vector<int64_t>> samples_list =
+      ParseIntList("samples_list", absl::GetFlag(FLAGS_samples_list), {1, kMaxPlannerSamples,
+                   SampleBudgetNote()});
+  if (!samples_list.ok()) return Bad(std::string(samples_list.status().message()));
+  std::vector<int> sample_counts(samples_list->begin(), samples_list->end());
   std::sort(sample_counts.begin(), sample_counts.end());
   absl::StatusOr<Scenario> scenario = LoadScenario(scenario_path);
   if (!scenario.ok()) return Bad(std::string(scenario.status().message()));
@@ -227,7 +227,10 @@ int CompareMain(int argc, char** argv) {
     planners = ApplicablePlanners(problem, config);
     if (planners.empty()) return Bad("no planner applies to this scenario");
   } else {
-    planners = absl::StrSplit(absl::GetFlag(FLAGS_planners), ',');
+    absl::StatusOr<std::vector<std::string>> listed =
+        ParseNameList("planners", absl::GetFlag(FLAGS_planners));
+    if (!listed.ok()) return Bad(std::string(listed.status().message()));
+    planners = *std::move(listed);
   }
   // Every requested planner must apply to this scenario before any work.
   for (const std::string& p : planners) {

@@ -27,6 +27,9 @@ absl::Status PlanRequest::Validate() const {
   if (c.samples < 1) {
     return absl::InvalidArgumentError(absl::StrCat("--samples: must be >= 1, got ", c.samples));
   }
+  if (absl::Status s = CheckSampleBudget(c.samples); !s.ok()) {
+    return absl::InvalidArgumentError(absl::StrCat("--samples: ", s.message()));
+  }
   if (!(c.radius >= 0) || !std::isfinite(c.radius)) {
     return absl::InvalidArgumentError(
         absl::StrCat("--radius: must be finite and >= 0 (0 = default), got ", c.radius));
