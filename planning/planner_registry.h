@@ -52,21 +52,25 @@ struct PlannerConfig {
 // The memory budget of one planner run (README "Reliability"; issue 10).
 // A run keeps, per sample (Kino-RRT*: per iteration that adds a node), the
 // sample, its tree node with its edge trajectory, and its cached
-// neighbourhood, whose size grows like log n: measured peak resident memory
-// of `plan --planner=fmt_pff --refine=false` on di_forest is 11 MB at
-// n = 300, 92 MB at n = 10,000 and 617 MB at n = 40,000 (about 15 KB per
-// sample). The budget is 4 GiB: at most kMaxPlannerSamples samples or
-// iterations, refused beyond (the old behaviour, `--samples=100000000`,
-// ran for hours towards ~1.5 TB until the machine killed it).
+// neighbourhood, whose size grows like log n. Measured peak resident memory
+// (`plan --refine=false` on di_forest, /usr/bin/time): fmt_pff 11 MB at
+// n = 300, 92 MB at n = 10,000, 764 MB at n = 40,000 (18.8 KB per sample);
+// fmt_pff_paper 36 / 103 MB at 10,000 / 40,000 (2.3 KB per sample), fmt
+// 108 / 416 MB (10 KB), kino_rrt_star 35 / 90 MB (2.2 KB); car_forest
+// fmt_pff 145 MB at 10,000 (13 KB).
+// Estimate: kPlannerBytesPerSample = 24 KiB (the heaviest planner, with
+// room for the log n growth); budget 4 GiB; so at most kMaxPlannerSamples
+// = 160,000 samples or iterations (3.75 GiB), refused beyond. Before,
+// `--samples=100000000` ran on with no word towards ~2.4 TB until killed.
 inline constexpr int64_t kPlannerMemoryBudgetBytes = int64_t{4} << 30;
-inline constexpr int64_t kPlannerBytesPerSample = 16 << 10;  // measured, rounded up
-inline constexpr int kMaxPlannerSamples =
-    static_cast<int>(kPlannerMemoryBudgetBytes / kPlannerBytesPerSample);  // 262,144
+inline constexpr int64_t kPlannerBytesPerSample = 24 << 10;
+inline constexpr int kMaxPlannerSamples = 160000;
+static_assert(kMaxPlannerSamples * kPlannerBytesPerSample <= kPlannerMemoryBudgetBytes);
 
 // OK when `samples` (a sample count or Kino-RRT* iteration count) is within
-// the budget; otherwise InvalidArgument "<samples> would need about <GB> GB
-// at ~16 KB per sample, more than the 4 GiB memory budget of a run: at most
-// 262144 (README \"Reliability\")", for the caller to prefix with its field.
+// the budget; otherwise InvalidArgument "<samples> would need about <X> GB,
+// more than the 4 GiB memory budget of a run at ~24 KB per sample, README
+// \"Reliability\": at most 160000", for the caller to prefix with its field.
 absl::Status CheckSampleBudget(int64_t samples);
 // The same text, for a flag parser's range (tools/flag_values.h IntRange).
 std::string SampleBudgetNote();

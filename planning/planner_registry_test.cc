@@ -110,5 +110,24 @@ TEST(PlannerRegistryTest, BadConfigIsInvalidArgumentFromThePlannersOptions) {
   EXPECT_NE(p.status().message().find("steer_tolerance"), std::string::npos) << p.status();
 }
 
+// The memory budget (issue 10): every planner takes the cap itself and
+// refuses one more, naming the field, the estimate and the cap.
+TEST(PlannerRegistryTest, SamplesBeyondTheMemoryBudgetAreRefusedByEveryPlanner) {
+  EXPECT_TRUE(CheckSampleBudget(kMaxPlannerSamples).ok());
+  EXPECT_EQ(CheckSampleBudget(100000000).message(),
+            "100000000 would need about 2457.6 GB, more than the 4 GiB memory budget of a run "
+            "at ~24 KB per sample, README \"Reliability\": at most 160000");
+  PlannerConfig c;
+  for (const std::string& name : PlannerNames()) {
+    c.samples = kMaxPlannerSamples;
+    EXPECT_TRUE(MakePlanner(name, c).ok()) << name;
+    c.samples = kMaxPlannerSamples + 1;
+    absl::StatusOr<std::unique_ptr<Planner>> p = MakePlanner(name, c);
+    ASSERT_FALSE(p.ok()) << name;
+    EXPECT_EQ(p.status().code(), absl::StatusCode::kInvalidArgument);
+    EXPECT_EQ(p.status().message().substr(0, 29), "samples: 160001 would need ab") << p.status();
+  }
+}
+
 }  // namespace
 }  // namespace kinoplan

@@ -339,6 +339,23 @@ sh_test(
     ],
 )
 
+# Resource limits (issue 10): sample budget, scenario caps, paths; exit 2 each.
+sh_test(
+    name = "limits_test",
+    size = "medium",
+    srcs = ["limits_test.sh"],
+    args = [
+        "$(rootpath :plan)",
+        "$(rootpath :compare)",
+        "$(rootpath //data:scenarios/di_forest.json)",
+    ],
+    data = [
+        ":compare",
+        ":plan",
+        "//data:scenarios/di_forest.json",
+    ],
+)
+
 # --- random_envs (randenv): one planner on many seeded random environments;
 # envs.csv, summary.json, scenarios/, random_envs.svg, one JSON line.
 kinoplan_tool(

@@ -13,7 +13,7 @@
 //    wall-clock budget --time_limit (the same for every anytime planner;
 //    0 = none) and contributes its anytime log: a curve. Its samples:
 //    Kino-RRT*'s iterations = --rrt_iterations (default: 4000 without a
-//    time limit, kMaxPlannerSamples = 262,144, the memory budget, with one);
+//    time limit, kMaxPlannerSamples = 160,000, the memory budget, with one);
 //    fmt_pff's first batch = the smallest of --samples_list (batches double
 //    from there).
 //  - --refine: every solution is also refined with planning/refine.h's
@@ -73,7 +73,7 @@ ABSL_FLAG(std::string, planners, "",
 ABSL_FLAG(int, seeds, 10, "seeds 1..K");
 ABSL_FLAG(std::string, samples_list, "250,500,1000,2000,4000", "FMT* sample counts");
 ABSL_FLAG(int, rrt_iterations, 0,
-          "Kino-RRT* iterations per seed (0: 4000 without --time_limit, 262144 with it)");
+          "Kino-RRT* iterations per seed (0: 4000 without --time_limit, 160000 with it)");
 ABSL_FLAG(double, time_limit, 2.0,
           "wall-clock budget [s] of every anytime planner per run (0 = none)");
 ABSL_FLAG(bool, refine, false, "also refine every solution (series <planner>+refine)");

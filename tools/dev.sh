@@ -60,6 +60,7 @@ FUZZERS=(
   "//learning:mlp_fuzzer learning/fuzz/corpus/mlp"
   "//learning:dataset_fuzzer learning/fuzz/corpus/dataset"
   "//learning:car_feature_set_fuzzer learning/fuzz/corpus/car_feature_set"
+  "//tools:flag_values_fuzzer tools/fuzz/corpus/flag_values"
 )
 
 # Builds every harness with --config=fuzz in its own output base (the clang
