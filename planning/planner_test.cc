@@ -115,12 +115,14 @@ TEST_P(PlannerContractTest, TimeLimitIsHonoured) {
   auto p = LoadPlanningSetup("data/scenarios/di_walls.json", {}).value();
   Termination stop;
   stop.time_limit_s = 0.02;
-  const PlannerResult r = NewPlanner(planner_name, 1000000, seed)->Solve(p->problem(), stop);
+  // The most samples the memory budget allows (planner_registry.h).
+  const PlannerResult r =
+      NewPlanner(planner_name, kMaxPlannerSamples, seed)->Solve(p->problem(), stop);
   EXPECT_NE(r.status, PlannerStatus::kInvalidInput) << r.message;
   if (!r.solved()) {
     EXPECT_EQ(r.status, PlannerStatus::kTimedOut) << r.message;
   }
-  // 10^6 samples take seconds; the limit must stop sampling and search alike.
+  // 160,000 samples take seconds; the limit must stop sampling and search alike.
   EXPECT_LT(r.stats.total_s, 0.5);
 }
 
