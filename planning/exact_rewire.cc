@@ -1,6 +1,7 @@
 #include "planning/exact_rewire.h"
 
 #include <cmath>
+#include <deque>
 #include <functional>
 #include <queue>
 #include <tuple>
@@ -43,7 +44,7 @@ class Search {
  public:
   Search(const PlanningProblem& problem, const ConnectTarget& goal, double radius,
          double cost_bound, const internal::Deadline& deadline, Connector* connect,
-         PlannerStats* stats, Tree* tree, int goal_node, bool path_only)
+         PlannerStats* stats, Tree* tree, int goal_node, bool path_only, bool through_states)
       : problem_(problem),
         goal_(goal),
         radius_(radius),
@@ -52,12 +53,17 @@ class Search {
         connect_(*connect),
         tree_(*tree),
         goal_node_(goal_node),
+        tree_size_(tree->size()),
+        through_states_(through_states),
         index_(*problem.collision, radius, stats),
         h_(tree->size(), 0.0),
         g_(tree->size(), kInf),
         settled_(tree->size(), 0),
         allowed_(tree->size(), path_only ? 0 : 1),
         arrival_(tree->size()) {
+    has_clone_.assign(tree->size(), 0);
+    // Through states set the velocity: the double integrator's (x, y, vx, vy).
+    KINOPLAN_CHECK(!through_states || problem.system->state_dim() == 4);
     if (path_only) {
       for (int v = goal_node; v >= 0; v = tree->node(v).parent) allowed_[v] = 1;
     }
@@ -99,8 +105,8 @@ class Search {
         a.edge = std::move(pool_[e.slot]);
       } else {
         const ConnectTarget target =
-            e.to == goal_node_ ? goal_ : ConnectTarget::Full(tree_.node(e.to).state);
-        if (connect_.TryConnect(tree_.node(e.from), target, &edge) != ConnectOutcome::kConnected) {
+            e.to == goal_node_ ? goal_ : ConnectTarget::Full(V(e.to).state);
+        if (connect_.TryConnect(V(e.from), target, &edge) != ConnectOutcome::kConnected) {
           continue;
         }
         const double g = g_[e.from] + edge.cost;
@@ -142,17 +148,107 @@ class Search {
     g_[u] = g;
     arrival_[u] = std::move(a);
     if (u == goal_node_) return;
-    const TreeNode& node = tree_.node(u);
+    const TreeNode& node = V(u);  // clones_ is a deque: stays valid when it grows
     for (int c : node.children) {
       if (!settled_[c] && allowed_[c]) Push(g + tree_.node(c).edge.cost, u, c, Kind::kTree);
     }
     index_.Radius(node.position, radius_, &near_);
     for (int w : near_) {
       if (w == u || settled_[w]) continue;
-      const double c = connect_.SegCostFull(node.state, tree_.node(w).state);
+      const double c = connect_.SegCostFull(node.state, V(w).state);
       if (std::isfinite(c)) Push(g + c, u, w, Kind::kSteer);
+      if (through_states_ && w < tree_size_ && !has_clone_[w]) AddThroughState(u, w);
     }
     if (std::isfinite(h_[u])) Push(g + h_[u], u, goal_node_, Kind::kSteer);
+  }
+
+  // Vertex i: a tree node, or (i >= tree_size_) a through state.
+  const TreeNode& V(int i) const {
+    return i < tree_size_ ? tree_.node(i) : clones_[i - tree_size_];
+  }
+
+  // ThroughCosts: for the velocities vs.col(k) at position p from state
+  // `from`: the TPBVP from -> (p, v) plus the obstacle-free cost-to-go of
+  // (p, v) (SegCost to the goal target); +inf out of the state bounds.
+  void ThroughCosts(const StateVector& from, const Eigen::Vector2d& p,
+                    const Eigen::Matrix<double, 2, Eigen::Dynamic>& vs, Eigen::VectorXd* costs) {
+    const int k = static_cast<int>(vs.cols());
+    through_x_.resize(4, k);
+    through_x_.topRows(2).colwise() = p;
+    through_x_.bottomRows(2) = vs;
+    costs->resize(k);
+    if (goal_.full()) {
+      for (int i = 0; i < k; ++i) {
+        through_s_ = through_x_.col(i);
+        (*costs)[i] = connect_.SegCostFull(through_s_, *goal_.state);
+      }
+    } else {
+      connect_.SegCostPartialBatch(through_x_, goal_.position, *costs);
+    }
+    for (int i = 0; i < k; ++i) {
+      through_s_ = through_x_.col(i);
+      if (!problem_.system->StateWithinBounds(through_s_)) {
+        (*costs)[i] = kInf;
+        continue;
+      }
+      (*costs)[i] += connect_.SegCostFull(from, through_s_);
+      if (!std::isfinite((*costs)[i])) (*costs)[i] = kInf;
+    }
+  }
+
+  // Deviation 5 of fmt_pff.h: a second state at tree node w's position, its
+  // velocity the one that minimises ThroughCosts from u (the first settled
+  // vertex near w), by a compass search from w's own velocity (8 directions;
+  // the step doubled after a move, quartered when no direction improves,
+  // down to 0.05 m/s). Kept (a new vertex, in the index, edge u -> it
+  // pushed) when it passes cheaper than w's state.
+  void AddThroughState(int u, int w) {
+    has_clone_[w] = 1;
+    const StateVector& from = V(u).state;
+    const Eigen::Vector2d p = tree_.node(w).position;
+    Eigen::Vector2d v = tree_.node(w).state.tail<2>();
+    Eigen::Matrix<double, 2, Eigen::Dynamic> vs(2, 1);
+    vs.col(0) = v;
+    ThroughCosts(from, p, vs, &through_c_);
+    double best = through_c_[0];
+    if (!std::isfinite(best)) return;
+    const double start_cost = best;
+    double step = 0.5 * std::max(1.0, v.norm());
+    static const Eigen::Matrix<double, 2, 8> kDirs =
+        (Eigen::Matrix<double, 2, 8>() << 1, -1, 0, 0, M_SQRT1_2, -M_SQRT1_2, M_SQRT1_2,
+         -M_SQRT1_2, 0, 0, 1, -1, M_SQRT1_2, M_SQRT1_2, -M_SQRT1_2, -M_SQRT1_2)
+            .finished();
+    vs.resize(2, 8);
+    for (int it = 0; it < 40 && step > 0.05; ++it) {
+      vs = (step * kDirs).colwise() + v;
+      ThroughCosts(from, p, vs, &through_c_);
+      Eigen::Index arg;
+      const double c = through_c_.minCoeff(&arg);
+      if (c < best) {
+        best = c;
+        v = vs.col(arg);
+        step *= 2.0;
+      } else {
+        step *= 0.25;
+      }
+    }
+    StateVector x = tree_.node(w).state;
+    x.tail<2>() = v;
+    if (!(best < start_cost * (1 - 1e-6))) return;
+    const double c = connect_.SegCostFull(from, x);
+    if (!std::isfinite(c)) return;
+    TreeNode clone;
+    clone.state = x;
+    clone.position = tree_.node(w).position;
+    clones_.push_back(std::move(clone));
+    const int id = tree_size_ + static_cast<int>(clones_.size()) - 1;
+    h_.push_back(best - c);
+    g_.push_back(kInf);
+    settled_.push_back(0);
+    allowed_.push_back(1);
+    arrival_.emplace_back();
+    index_.Insert(id, clones_.back().position);
+    Push(g_[u] + c, u, id, Kind::kSteer);
   }
 
   // The found path into the tree; returns the number of nodes given a new edge.
@@ -161,14 +257,22 @@ class Search {
     for (int v = goal_node_; v != 0; v = arrival_[v].from) path.push_back(v);
     int64_t changed = 0;
     const System& system = *problem_.system;
+    std::vector<int> in_tree;  // vertex -> tree node (through states get one here)
+    auto tree_id = [&](int v) {
+      return v < tree_size_ ? v : in_tree[v - tree_size_];
+    };
+    in_tree.assign(clones_.size(), -1);
     for (auto it = path.rbegin(); it != path.rend(); ++it) {
       Arrival& a = arrival_[*it];
       if (a.tree_edge) continue;
       ++changed;
-      if (*it == goal_node_) {
-        tree_.MoveLeaf(system, *it, a.from, std::move(a.edge));
+      const int parent = tree_id(a.from);
+      if (*it >= tree_size_) {
+        in_tree[*it - tree_size_] = tree_.AddChild(system, parent, std::move(a.edge));
+      } else if (*it == goal_node_) {
+        tree_.MoveLeaf(system, *it, parent, std::move(a.edge));
       } else {
-        tree_.Reparent(system, *it, a.from, std::move(a.edge));
+        tree_.Reparent(system, *it, parent, std::move(a.edge));
       }
     }
     return changed;
@@ -181,6 +285,10 @@ class Search {
   Connector& connect_;
   Tree& tree_;
   const int goal_node_;
+  const int tree_size_;  // vertices >= tree_size_ are through states
+  const bool through_states_;
+  std::deque<TreeNode> clones_;       // the through states (deviation 5)
+  std::vector<char> has_clone_;       // tree node -> its through state was tried
   CountedNeighborIndex index_;
   std::vector<double> h_, g_;
   std::vector<char> settled_;
@@ -189,6 +297,9 @@ class Search {
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap_;
   std::vector<Edge> pool_;
   std::vector<int> near_;
+  Eigen::Matrix<double, 4, Eigen::Dynamic> through_x_;  // ThroughCosts scratch
+  StateVector through_s_;
+  Eigen::VectorXd through_c_;
 };
 
 }  // namespace
@@ -197,14 +308,14 @@ ExactRewireOutcome ExactRewire(const PlanningProblem& problem, const ConnectTarg
                                double radius, double cost_bound,
                                const internal::Deadline& deadline, Connector* connect,
                                PlannerStats* stats, Tree* tree, int goal_node,
-                               bool path_only) {
+                               bool path_only, bool through_states) {
   KINOPLAN_CHECK(problem.steering->supports_full()) << "the exact rewire needs SteerFull";
   KINOPLAN_CHECK(radius > 0);
   KINOPLAN_CHECK(goal.goal);
   KINOPLAN_CHECK(goal_node > 0 && goal_node < tree->size());
   KINOPLAN_CHECK(tree->node(goal_node).children.empty()) << "the goal must be a leaf";
   return Search(problem, goal, radius, cost_bound, deadline, connect, stats, tree, goal_node,
-                path_only)
+                path_only, through_states)
       .Run();
 }
 

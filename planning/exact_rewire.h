@@ -26,10 +26,20 @@
 // cost (the closed forms agree, so this is a guard, not a path).
 // Never worse than the tree: its edges are in the graph; when cost_bound is
 // above the tree's goal cost the tree's path survives every prune.
+// through_states (fmt_pff.h's deviation 5; the double integrator's state
+// (x, y, vx, vy)): when a settled vertex u first has tree node w within
+// `radius`, a second vertex at w's position is added, its velocity the one
+// minimising SegCostFull(u, (p_w, v)) + SegCost((p_w, v), goal target) (the
+// velocity best for passing through p_w towards the goal, obstacle-free),
+// found by a compass search from w's own velocity; kept when cheaper than
+// w's state that way. It is in the index (TPBVP edges from and to it like
+// any node) and has an edge u -> it pushed. The graph only gains vertices:
+// never costlier than without them.
 // Applying: along the found path in order from the root, each node whose
 // edge differs gets it with Tree::Reparent (the edge ends at the node's
 // state, so its subtree stays attached, costs follow), the goal with
-// Tree::MoveLeaf. The deadline is checked before every pop; when it passes
+// Tree::MoveLeaf; a through state on the path becomes a new tree node
+// (Tree::AddChild), the only nodes the tree gains. The deadline is checked before every pop; when it passes
 // the tree is left as it was.
 #ifndef KINOPLAN_PLANNING_EXACT_REWIRE_H_
 #define KINOPLAN_PLANNING_EXACT_REWIRE_H_
@@ -58,11 +68,12 @@ struct ExactRewireOutcome {
 // supports_full(). `connect` counts into `stats` (the same stats).
 // path_only: the graph's nodes are only those of the tree's root -> goal
 // path (a shortcut pass over the solution: far cheaper, never worse).
+// through_states: add the through states above (state_dim() must be 4).
 ExactRewireOutcome ExactRewire(const PlanningProblem& problem, const ConnectTarget& goal,
                                double radius, double cost_bound,
                                const internal::Deadline& deadline, Connector* connect,
                                PlannerStats* stats, Tree* tree, int goal_node,
-                               bool path_only = false);
+                               bool path_only = false, bool through_states = false);
 
 }  // namespace kinoplan
 

@@ -2,7 +2,9 @@
 // the tree's own solution, every edge of the new path valid (EdgeChecker)
 // and continuous, the tree's costs still true, and the rewired solution
 // passing the independent CheckSolution; on an open world strictly better
-// than Algorithm 1's tree; a bound below every path leaves the tree as it was.
+// than Algorithm 1's tree; a bound below every path leaves the tree as it was;
+// through states (fmt_pff.h's deviation 5) never costlier, and strictly
+// cheaper on di_forest.
 #include "planning/exact_rewire.h"
 
 #include <limits>
@@ -37,7 +39,7 @@ struct Rewired {
 };
 
 Rewired Rewire(const PlanningSetup& s, PlannerResult r, double bound_factor,
-               bool path_only = false) {
+               bool path_only = false, bool through_states = false) {
   const PlanningProblem& problem = s.problem();
   Rewired out;
   out.before = r.tree.node(r.goal_node).cost;
@@ -46,7 +48,7 @@ Rewired Rewire(const PlanningSetup& s, PlannerResult r, double bound_factor,
   const internal::Deadline deadline(kNoLimit);
   out.outcome = ExactRewire(problem, goal_set.Target(SampleSet::kGoal), 8.0,
                             out.before * bound_factor, deadline, &connect, &r.stats, &r.tree,
-                            r.goal_node, path_only);
+                            r.goal_node, path_only, through_states);
   out.result = std::move(r);
   return out;
 }
@@ -108,6 +110,30 @@ TEST_P(ExactRewireTest, PathOnlyBetweenTheTreeAndTheFullPass) {
   }
 }
 
+// Through states: the graph gains vertices, so never costlier than the pass
+// without them, every edge valid and the solution checked; the tree gains a
+// node for each through state on the found path only (at most the path's
+// nodes); full and path-only passes alike.
+TEST_P(ExactRewireTest, ThroughStatesNeverCostlierValidTreeGrowsByPathStates) {
+  auto s = LoadPlanningSetup("data/scenarios/" + GetParam() + ".json", {}).value();
+  for (uint64_t seed : {1, 2}) {
+    PlannerResult r = PaperTree(s->problem(), 500, seed);
+    ASSERT_TRUE(r.solved()) << r.message;
+    for (bool path_only : {false, true}) {
+      const Rewired plain = Rewire(*s, r, 1 + 1e-9, path_only);
+      const Rewired through = Rewire(*s, r, 1 + 1e-9, path_only, /*through_states=*/true);
+      EXPECT_FALSE(through.outcome.timed_out);
+      EXPECT_LE(through.outcome.cost, plain.outcome.cost * (1 + 1e-9)) << path_only;
+      EXPECT_EQ(through.outcome.cost, through.result.tree.node(through.result.goal_node).cost);
+      const int added = through.result.tree.size() - r.tree.size();
+      EXPECT_GE(added, 0);
+      EXPECT_LE(added, static_cast<int>(
+                           through.result.tree.PathNodes(through.result.goal_node).size()));
+      ExpectValidTreeAndPath(*s, through.result);
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Shipped, ExactRewireTest, testing::Values("di_forest", "di_walls"));
 
 TEST(ExactRewire, OpenWorldBeatsTheTree) {
@@ -123,6 +149,24 @@ TEST(ExactRewire, OpenWorldBeatsTheTree) {
   // the optimum over the graph is at most the obstacle-free optimum from the root.
   const double direct = s->steering().SegCostPartial(s->problem().start, *GoalTarget(s->problem()));
   EXPECT_LE(w.outcome.cost, direct * (1 + 1e-9));
+}
+
+// di_forest: Algorithm 1's states carry the speed that is best for each
+// edge alone; the through states let the rewired path keep its speed
+// through the forest: never costlier, and strictly cheaper for at least one
+// of the seeds (measured: seed 1 14.14 -> 12.61; seed 2 equal, 14.68).
+TEST(ExactRewire, ForestThroughStatesBeatThePlainPass) {
+  auto s = LoadPlanningSetup("data/scenarios/di_forest.json", {}).value();
+  int cheaper = 0;
+  for (uint64_t seed : {1, 2}) {
+    PlannerResult r = PaperTree(s->problem(), 500, seed);
+    ASSERT_TRUE(r.solved()) << r.message;
+    const Rewired plain = Rewire(*s, r, 1 + 1e-9);
+    const Rewired through = Rewire(*s, std::move(r), 1 + 1e-9, false, /*through_states=*/true);
+    EXPECT_LE(through.outcome.cost, plain.outcome.cost * (1 + 1e-9)) << seed;
+    if (through.outcome.cost < plain.outcome.cost * (1 - 1e-3)) ++cheaper;
+  }
+  EXPECT_GE(cheaper, 1);
 }
 
 TEST(ExactRewire, BoundBelowEveryPathLeavesTheTree) {

@@ -169,23 +169,22 @@ class PffBatches {
     if (fmt_cost < best_) Log(b->anytime.front().time_s, fmt_cost);
     if (!rewire_) return fmt_cost;
     Connector connect(problem_, fmt_.steer_tolerance, fmt_.collision_resolution_s, &b->stats);
-    if (batches_ && batch_ == 0 && o_.path_rewire_first) {
-      const ExactRewireOutcome p =
+    // One pass, pruned by the best cost known; its solution logged.
+    auto pass = [&](bool path_only, bool through_states) {
+      const double before = b->tree.node(b->goal_node).cost;
+      const ExactRewireOutcome o =
           ExactRewire(problem_, samples_.Target(SampleSet::kGoal), o_.rewire_radius,
-                      std::min(best_, fmt_cost) * (1 + 1e-9), deadline_, &connect, &b->stats,
-                      &b->tree, b->goal_node, /*path_only=*/true);
-      b->stats.rewires += p.reparented;
-      if (p.improved && p.cost < std::min(best_, fmt_cost)) Log(deadline_.elapsed_s(), p.cost);
-    }
-    const double before_full = b->tree.node(b->goal_node).cost;
-    const ExactRewireOutcome o =
-        ExactRewire(problem_, samples_.Target(SampleSet::kGoal), o_.rewire_radius,
-                    std::min(best_, before_full) * (1 + 1e-9), deadline_, &connect, &b->stats,
-                    &b->tree, b->goal_node);
-    b->stats.rewires += o.reparented;
-    const double cost = b->tree.node(b->goal_node).cost;
-    if (o.improved && cost < std::min(best_, fmt_cost)) Log(deadline_.elapsed_s(), cost);
-    return cost;
+                      std::min(best_, before) * (1 + 1e-9), deadline_, &connect, &b->stats,
+                      &b->tree, b->goal_node, path_only, through_states);
+      b->stats.rewires += o.reparented;
+      if (o.improved) Log(deadline_.elapsed_s(), b->tree.node(b->goal_node).cost);
+    };
+    // Under a time limit, batch 0's cheap passes first (deviations 4 and 5).
+    const bool early = batches_ && batch_ == 0 && o_.path_rewire_first;
+    if (early) pass(/*path_only=*/true, o_.through_states);
+    if (early && o_.through_states) pass(/*path_only=*/false, /*through_states=*/false);
+    pass(/*path_only=*/false, o_.through_states);
+    return b->tree.node(b->goal_node).cost;
   }
 
   // Deviation 3 (anytime): the batch's solution is the best so far.

@@ -17,9 +17,10 @@
 //  - Algorithm 1 unchanged (planning/fmt_search.h's FmtSearch) to the first
 //    goal connection: tree T_b;
 //  - with an exact TPBVP (steering.supports_full()), the exact rewire pass
-//    (deviation 2, planning/exact_rewire.h) on T_b, pruned with the best cost
-//    known over all batches (batch 0 under a time limit: a path-only pass
-//    first, deviation 4);
+//    (deviation 2, planning/exact_rewire.h) on T_b with through states
+//    (deviation 5), pruned with the best cost known over all batches (batch
+//    0 under a time limit: a path-only pass and a pass without through
+//    states first, deviations 4 and 5);
 //  - the best solution is kept; each improvement is logged in
 //    result.anytime (time on Solve()'s clock, iteration = FMT expansions
 //    summed over the batches so far, cost): the FMT solution of a batch when
@@ -88,6 +89,35 @@
 //   (samples_list=125,...): worse at every point up to 0.15 s (Kino-RRT* /
 //   fmt_pff 0.91-0.98 from 0.003 to 0.042 s; the 125-sample solutions are
 //   costly). Fixed-n runs (no time limit) are unchanged.
+// Deviation from Algorithm 1 (5), through states (only with deviation 2;
+//   through_states): the rewire graph gains, for each tree node w first
+//   reached from a settled vertex u, a second state at w's position whose
+//   velocity minimises TPBVP(u -> (p_w, v)) + obstacle-free cost-to-go of
+//   (p_w, v) (exact_rewire.h), linked by TPBVP edges like the tree's nodes;
+//   those on the found path become tree nodes. Under a time limit batch 0
+//   runs path-only (with through states), full without, then full with them;
+//   later batches and fixed-n runs only the full pass with them. Why
+//   (measured on the random worlds where fmt_pff stalled above Kino-RRT*,
+//   env_010 / env_020 / env_043 of generator seed 11): deviation 2 fixes
+//   every node's state, and a PFF state's velocity is the one that makes
+//   its own edge cheapest from rest-like chains, so the rewired path cannot
+//   carry speed: env_010 (seed 1) rewired 12.44 (final time 9.78 s, top
+//   speed 2.05 m/s before the last third) in both homotopies around the
+//   middle obstacles (12.44 north, 12.46 with the north blocked), while
+//   Kino-RRT*'s sampled velocities give 12.25 (9.18 s) and refinement of
+//   each (Ipopt) 12.06 north / 11.10 south: the loss was speed, not the
+//   homotopy; more samples did not help (the states only get slower as r
+//   falls to the floor). Measured effect (one batch, seed 1, n = 1000):
+//   env_010 12.61 -> 12.05, di_forest 13.87 -> 12.60, di_walls 24.98 ->
+//   23.85, at 1.1x (di_forest) to 3x (di_walls) the rewire time; fixed n
+//   10 seeds and the compare tables: docs/results/README.md. Never worse
+//   (the graph only gains vertices, tested). Also measured and rejected:
+//   through states with only the edge from u into them (not in the
+//   neighbour index): the benefit is lost (di_forest 13.87, di_walls 24.98
+//   unchanged; env_010 12.36); batch 0 under a time limit with only the
+//   through-state full pass: di_walls r = 4 then lost to Kino-RRT* at 3 of
+//   10 points (0.961-0.995 from 0.08 to 0.22 s, load 8-9), the extra
+//   plain pass restores it (>= 1.02 at all 10 points).
 #ifndef KINOPLAN_PLANNING_FMT_PFF_H_
 #define KINOPLAN_PLANNING_FMT_PFF_H_
 
@@ -115,6 +145,8 @@ struct FmtPffOptions {
   // Under a time limit, a path-only exact rewire (exact_rewire.h's
   // path_only) before the full one, its solution logged (deviation 4).
   bool path_rewire_first = true;
+  // Deviation 5: through states in the rewire passes (exact_rewire.h).
+  bool through_states = true;
   // Anytime batches stop before n would exceed this; >= fmt.num_samples.
   int max_samples = 1 << 22;
   // Refine each new best solution (every batch whose solution beats the
