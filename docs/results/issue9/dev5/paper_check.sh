@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# fmt_pff_paper: cost, tree size, result.json hash minus timings; 4 scenarios x n 300/1000 x r 0/4 x seeds 1-3
+# usage: paper_check.sh PLAN_BINARY OUT.txt; fmt_pff_paper: cost, tree size, result.json hash minus timings; 4 scenarios x n 300/1000 x r 0/4 x seeds 1-3
 bin=$1; outf=$2; : > "$outf"; tmp=$(mktemp -d)
-cd /work/wt/pff9
+# run from the worktree root
 for sc in di_forest di_walls car_forest car_walls; do for n in 300 1000; do for r in 0 4; do for seed in 1 2 3; do
   $bin --scenario=data/scenarios/$sc.json --planner=fmt_pff_paper --samples=$n --seed=$seed --radius=$r --out=$tmp/o >/dev/null 2>&1; rc=$?
   h=$(python3 -c "
