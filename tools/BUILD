@@ -364,3 +364,20 @@ cc_test(
         "//third_party:gtest_main",
     ],
 )
+
+# --- kill safety (issue 10): SIGKILL at seeded random moments of each tool
+# that writes files leaves every output whole or absent (base/atomic_file.h,
+# learning/dataset.h's FILE.partial); tools/kill_safety_test.sh.
+[sh_test(
+    name = "kill_safety_" + tool + "_test",
+    size = "medium",
+    srcs = ["kill_safety_test.sh"],
+    args = [tool, "$(rootpath :" + tool + ")"] + ["$(rootpath " + i + ")" for i in inputs],
+    data = [":" + tool] + inputs,
+) for tool, inputs in [
+    ("plan", ["//data:scenarios/di_forest.json"]),
+    ("compare", ["//data:scenarios/di_forest.json"]),
+    ("random_envs", []),
+    ("train", [":gen_dataset"]),
+    ("gen_dataset", []),
+]]
