@@ -381,3 +381,21 @@ cc_test(
     ("train", [":gen_dataset"]),
     ("gen_dataset", []),
 ]]
+
+# --- the soak (issue 10): random problems through plan (tools/soak.sh);
+# `tools/dev.sh soak N` runs N under --config=asan and --config=ubsan, this
+# test the first 10 in the default build.
+sh_test(
+    name = "soak_test",
+    size = "medium",
+    srcs = ["soak.sh"],
+    args = [
+        "$(rootpath :plan)",
+        "$(rootpath :random_envs)",
+        "10",
+    ],
+    data = [
+        ":plan",
+        ":random_envs",
+    ],
+)

@@ -7,9 +7,13 @@
 #   tools/dev.sh bench   setup, then run every benchmark binary (-c opt, -march=native)
 #   tools/dev.sh fuzz [SECONDS]  setup + clang-14 and libFuzzer, then run each fuzz
 #                        harness SECONDS (default 60) on a copy of its corpus
+#   tools/dev.sh soak [N] [CONFIG...]  setup, then plan N (default 1000) random
+#                        problems (tools/soak.sh) under each CONFIG (default
+#                        asan ubsan); failures and their commands in out/soak/
 #
 # Extra arguments after the command are passed to bazel (test, bench), to
-# the planner (demo) or to every fuzz harness (fuzz, after SECONDS).
+# the planner (demo) or to every fuzz harness (fuzz, after SECONDS); soak
+# takes bazel configs.
 set -euo pipefail
 
 cd "$(dirname "$0")/.."
@@ -112,6 +116,34 @@ fuzz() {
   fi
 }
 
+# Builds plan and random_envs under each config, copies them out of bazel-bin
+# (asan and ubsan share its -c dbg directory) and runs tools/soak.sh: N
+# random problems, each a solution that passes the independent check, a
+# clean exit 3 or a clean exit 2. Logs and failures in out/soak/<config>/;
+# exit 1 if any run failed.
+soak() {
+  local n="${1:-1000}"
+  shift || true
+  [[ "$n" =~ ^[0-9]+$ ]] || { echo "dev.sh: soak N must be a number" >&2; exit 2; }
+  local configs=("$@")
+  ((${#configs[@]})) || configs=(asan ubsan)
+  local failed=0
+  for c in "${configs[@]}"; do
+    local work="out/soak/$c"
+    rm -rf "$work"
+    mkdir -p "$work/bin"
+    bazel build --config="$c" //tools:plan //tools:random_envs
+    local bin
+    bin="$(bazel info --config="$c" bazel-bin 2>/dev/null)"
+    cp -L "$bin/tools/plan" "$bin/tools/random_envs" "$work/bin/"
+    echo "dev.sh: soak: $n runs under --config=$c (log: $work/log.txt)" >&2
+    SOAK_OUT="$work/runs" SOAK_MODEL_DIR="$(pwd)/models/car" \
+      bash tools/soak.sh "$work/bin/plan" "$work/bin/random_envs" "$n" 2>&1 \
+      | tee "$work/log.txt" | grep -v '^soak: [0-9]*/' || failed=1
+  done
+  ((failed == 0)) || { echo "dev.sh: soak: failures (see out/soak/*/runs/failures.txt)" >&2; exit 1; }
+}
+
 BENCHMARKS=(
   //collision:collision_benchmark
   //steering:steer_benchmark
@@ -148,6 +180,10 @@ case "$cmd" in
     setup
     fuzz "$@"
     ;;
+  soak)
+    setup
+    soak "$@"
+    ;;
   bench)
     setup
     for b in "${BENCHMARKS[@]}"; do
@@ -158,7 +194,7 @@ case "$cmd" in
     done
     ;;
   *)
-    sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'
     exit 2
     ;;
 esac
