@@ -12,8 +12,13 @@
 
 namespace kinoplan {
 
-absl::Status WriteFileAtomically(const std::string& path, absl::string_view contents) {
-  const std::string tmp = absl::StrCat(path, ".tmp.", ::getpid());
+namespace {
+
+std::string TempPath(const std::string& path) { return absl::StrCat(path, ".tmp.", ::getpid()); }
+
+// Writes and fsyncs the temporary of `path`; on failure removes it.
+absl::Status WriteTemp(const std::string& path, absl::string_view contents) {
+  const std::string tmp = TempPath(path);
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (f == nullptr) {
     return absl::UnavailableError(
@@ -28,11 +33,31 @@ absl::Status WriteFileAtomically(const std::string& path, absl::string_view cont
     return absl::UnavailableError(
         absl::StrCat(path, ": write failed: ", std::strerror(err)));
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int rename_err = errno;
-    std::remove(tmp.c_str());
-    return absl::UnavailableError(
-        absl::StrCat(path, ": cannot rename into place: ", std::strerror(rename_err)));
+  return absl::OkStatus();
+}
+
+}  // namespace
+
+absl::Status WriteFileAtomically(const std::string& path, absl::string_view contents) {
+  return WriteFilesAtomically({{path, std::string(contents)}});
+}
+
+absl::Status WriteFilesAtomically(
+    const std::vector<std::pair<std::string, std::string>>& files) {
+  for (size_t i = 0; i < files.size(); ++i) {
+    if (absl::Status s = WriteTemp(files[i].first, files[i].second); !s.ok()) {
+      for (size_t j = 0; j < i; ++j) std::remove(TempPath(files[j].first).c_str());
+      return s;
+    }
+  }
+  for (size_t i = 0; i < files.size(); ++i) {
+    const std::string tmp = TempPath(files[i].first);
+    if (std::rename(tmp.c_str(), files[i].first.c_str()) != 0) {
+      const int rename_err = errno;
+      for (size_t j = i; j < files.size(); ++j) std::remove(TempPath(files[j].first).c_str());
+      return absl::UnavailableError(absl::StrCat(files[i].first, ": cannot rename into place: ",
+                                                 std::strerror(rename_err)));
+    }
   }
   return absl::OkStatus();
 }

@@ -36,6 +36,27 @@ TEST(AtomicFileTest, UnwritableFolderIsAnErrorNamingThePath) {
   EXPECT_NE(s.message().find(path), std::string::npos) << s;
 }
 
+TEST(AtomicFileTest, WritesASetOfFiles) {
+  const std::string a = TempDir() + "/set_a.json", b = TempDir() + "/set_b.svg";
+  ASSERT_TRUE(WriteFilesAtomically({{a, "{}"}, {b, "<svg/>"}}).ok());
+  EXPECT_EQ(*ReadFile(a), "{}");
+  EXPECT_EQ(*ReadFile(b), "<svg/>");
+}
+
+TEST(AtomicFileTest, AFailedMemberOfASetLeavesEveryOldFileAndNoTemporary) {
+  const std::string a = TempDir() + "/keep_a.txt";
+  const std::string bad = TempDir() + "/no/such/dir/b.txt";
+  ASSERT_TRUE(WriteFileAtomically(a, "old").ok());
+  absl::Status s = WriteFilesAtomically({{a, "new"}, {bad, "x"}});
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.message().find(bad), std::string::npos) << s;
+  EXPECT_EQ(*ReadFile(a), "old");  // the first member was not renamed over it
+  for (const auto& e : std::filesystem::directory_iterator(TempDir())) {
+    EXPECT_EQ(e.path().filename().string().find("keep_a.txt.tmp"), std::string::npos)
+        << e.path();
+  }
+}
+
 TEST(AtomicFileTest, MissingFileIsNotFound) {
   auto text = ReadFile(TempDir() + "/missing.json");
   EXPECT_EQ(text.status().code(), absl::StatusCode::kNotFound);

@@ -102,6 +102,7 @@ cc_library(
     deps = [
         ":mlp",
         ":mlp_io",
+        "//base:atomic_file",
         "//third_party:absl_status",
         "//third_party:absl_strings",
         "//third_party:eigen",

@@ -5,10 +5,13 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "absl/strings/str_cat.h"
+#include "base/atomic_file.h"
 #include "learning/mlp_io.h"
 
 namespace kinoplan {
@@ -124,11 +127,20 @@ absl::Status SaveCarPffModels(const std::string& dir, const CarPffModels& models
                      models.controller};
   MlpFile cost_to_go{kCarCostToGoKind, WithFeatures(cost_to_go_metadata, models.features),
                      models.cost_to_go};
-  if (absl::Status s = SaveMlp(absl::StrCat(dir, "/", kCarControllerFile), controller);
-      !s.ok()) {
-    return s;
+  // One set: both temporaries are written before either is renamed, so a
+  // kill leaves a new controller beside an old cost-to-go only in the moment
+  // between the two renames, not while either is encoded or written.
+  std::vector<std::pair<std::string, std::string>> files;
+  for (const MlpFile* file : {&controller, &cost_to_go}) {
+    const std::string path = absl::StrCat(
+        dir, "/", file == &controller ? kCarControllerFile : kCarCostToGoFile);
+    absl::StatusOr<std::string> bytes = SerializeMlp(*file);
+    if (!bytes.ok()) {
+      return absl::InvalidArgumentError(absl::StrCat(path, ": ", bytes.status().message()));
+    }
+    files.emplace_back(path, *std::move(bytes));
   }
-  return SaveMlp(absl::StrCat(dir, "/", kCarCostToGoFile), cost_to_go);
+  return WriteFilesAtomically(files);
 }
 
 double CarModelConditions::max_radius() const {

@@ -112,7 +112,9 @@ absl::StatusOr<std::string> FindShippedCarModels();
 // file) wrong kinds, shapes that do not fit the features, or files that
 // disagree on the features.
 absl::StatusOr<CarPffModels> LoadCarPffModels(const std::string& dir);
-// Writes both files atomically. `metadata` is a JSON object (text) to which
+// Writes both files atomically, as one set (base/atomic_file.h's
+// WriteFilesAtomically: neither replaces an old file until both are
+// written). `metadata` is a JSON object (text) to which
 // "features" is added.
 absl::Status SaveCarPffModels(const std::string& dir, const CarPffModels& models,
                               const std::string& controller_metadata,

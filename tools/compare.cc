@@ -431,13 +431,11 @@ int CompareMain(int argc, char** argv) {
   if (ec) return Bad(absl::StrCat("--out: cannot create ", out, ": ", ec.message()));
   const std::string title = absl::StrFormat("%s: cost vs planning time, %d seeds",
                                             scenario->name, seeds);
-  for (const auto& [name, text] :
-       std::vector<std::pair<std::string, std::string>>{{"compare.csv", csv},
-                                                        {"ratios.csv", ratios},
-                                                        {"compare.svg", CompareSvg(title, curves)}}) {
-    if (absl::Status s = WriteFileAtomically(out + "/" + name, text); !s.ok()) {
-      return Bad(std::string(s.message()));
-    }
+  if (absl::Status s = WriteFilesAtomically({{out + "/compare.csv", csv},
+                                             {out + "/ratios.csv", ratios},
+                                             {out + "/compare.svg", CompareSvg(title, curves)}});
+      !s.ok()) {
+    return Bad(std::string(s.message()));
   }
   std::fprintf(stderr, "wrote %s/compare.csv, compare.svg, ratios.csv\n", out.c_str());
   return 0;

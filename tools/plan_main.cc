@@ -131,18 +131,17 @@ int PlanMain(int argc, char** argv, const std::string& fixed_planner) {
               << "\n";
     j["radius_capped"] = *capped;
   }
-  if (absl::Status s = WriteFileAtomically(out + "/result.json", j.dump(1) + "\n"); !s.ok()) {
-    return Bad(std::string(s.message()));
-  }
   const bool refined = outcome->refinement && outcome->refinement->applied;
   std::string title =
       absl::StrFormat("%s  %s  n=%d seed=%d  %s  cost %.4g  %.3g s", scenario->name, req.planner,
                       req.config.samples, req.config.seed, PlannerStatusName(result.status),
                       outcome->cost(), outcome->total_s());
   if (refined) absl::StrAppendFormat(&title, "  (planner %.4g, refined)", result.cost);
-  if (absl::Status s = WriteFileAtomically(
-          out + "/plan.svg", PlanSvg(*scenario, (*setup)->system(), result, title,
-                                     refined ? &outcome->solution() : nullptr));
+  // Both files written before either replaces a previous run's (base/atomic_file.h).
+  if (absl::Status s = WriteFilesAtomically(
+          {{out + "/result.json", j.dump(1) + "\n"},
+           {out + "/plan.svg", PlanSvg(*scenario, (*setup)->system(), result, title,
+                                       refined ? &outcome->solution() : nullptr)}});
       !s.ok()) {
     return Bad(std::string(s.message()));
   }
