@@ -23,7 +23,8 @@
 # solution_check "ok"), 3 (no solution) or 2 (a refusal, with its
 # "error:" message), within SOAK_TIMEOUT, with no sanitizer report on
 # stderr. Anything else is a FAIL line with the reproducing commands (also
-# in SOAK_OUT/failures.txt). Last line: runs, outcomes, failures, rate.
+# in SOAK_OUT/failures.txt). Last line: runs, outcomes, failures, rate
+# (also when stopped early by SIGINT or SIGTERM, then exit 1).
 # Exit 1 if any run failed.
 set -uo pipefail
 PLAN="$1"
@@ -70,6 +71,16 @@ judge() {
     echo "exit $rc"
   fi
 }
+
+# The last line, also when the soak is stopped early (SIGINT, SIGTERM).
+summary() {
+  local s=$(($(date +%s) - t0)) n=$((i - FIRST))
+  echo "soak: $n runs (seed $SEED, runs $FIRST..$((FIRST + n - 1))): solved ${count[solved]:-0}," \
+    "no solution ${count[no_solution]:-0}, refused ${count[refused]:-0}," \
+    "environment refused ${count[env_refused]:-0}; $failures failures; ${s} s" \
+    "($(awk -v n="$n" -v s="$s" 'BEGIN { printf "%.1f", (s > 0) ? 60 * n / s : 0 }') runs/min)"
+}
+trap 'summary; echo "soak: stopped early" >&2; exit 1' INT TERM
 
 for ((i = FIRST; i < FIRST + N; ++i)); do
   RANDOM=$((SEED * 100003 + i))
@@ -142,9 +153,5 @@ for ((i = FIRST; i < FIRST + N; ++i)); do
     echo "soak: $done_runs/$N runs, $failures failures, $(($(date +%s) - t0)) s" >&2
   fi
 done
-s=$(($(date +%s) - t0))
-echo "soak: $N runs (seed $SEED, runs $FIRST..$((FIRST + N - 1))): solved ${count[solved]:-0}," \
-  "no solution ${count[no_solution]:-0}, refused ${count[refused]:-0}," \
-  "environment refused ${count[env_refused]:-0}; $failures failures; ${s} s" \
-  "($(awk -v n="$N" -v s="$s" 'BEGIN { printf "%.1f", (s > 0) ? 60 * n / s : 0 }') runs/min)"
+summary
 ((failures == 0))
