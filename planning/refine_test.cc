@@ -116,6 +116,23 @@ TEST(RefinePlanTest, AJumpAcrossAWallIsCaughtAndSolvedAgain) {
   EXPECT_LT(r->cost, p->cost);
 }
 
+TEST(RefinePlanTest, ASlowPlanWhosePointsMoveFarIsRefinedOnTheFirstAttempt) {
+  // Kinodynamic FMT*'s 300-sample di_forest plan (34.5, 25.8 s) is far from
+  // its optimum: the first solve moves points into discs not imposed on
+  // them. That is a violation, solved again from the plan with those discs
+  // added; it must not be taken for tunnelling (points inside a disc make
+  // their segment pass through it), which once sent it through all three
+  // attempts and the fallback in 68 s, unrefined (the soak found it).
+  const std::unique_ptr<StoredPlan> p =
+      LoadStoredPlan("planning/testdata/plans/di_forest_fmt_300_seed1.json");
+  absl::StatusOr<RefinedPlan> r = RefinePlan(p->problem, *p->exact, p->plan);
+  ASSERT_TRUE(r.ok()) << r.status();
+  EXPECT_TRUE(r->applied) << r->status;
+  EXPECT_EQ(r->attempts, 1) << r->status;
+  EXPECT_LT(r->cost_after, 0.6 * r->cost_before);
+  EXPECT_TRUE(CheckSolution(p->problem, *p->exact, r->trajectory, r->cost_after).ok());
+}
+
 TEST(RefinePlanTest, HoldingTheHomotopyReachesTheSameOptimumOnTheShippedPlans) {
   // The half-plane formulation (the fallback's, or hold_homotopy) keeps each
   // point on its side of every box: on the shipped plans it finds the same

@@ -319,7 +319,7 @@ absl::StatusOr<RefinementResult> TrajectoryRefiner::Refine(const RefinementProbl
   if (!options_.hold_homotopy && !p.obstacles.empty() &&
       (!best.has_value() || exact->tunnelled || best->cost > initial_cost)) {
     const std::string why = !best.has_value() ? result.message
-                            : exact->tunnelled ? "it tunnels through an obstacle between two points"
+                            : exact->tunnelled ? "it tunnels through an obstacle: " + exact->where
                                                : "the optimum costs more than the start";
     result.message.clear();
     absl::StatusOr<Rounds> held =
@@ -333,7 +333,7 @@ absl::StatusOr<RefinementResult> TrajectoryRefiner::Refine(const RefinementProbl
       result.crosses = exact->tunnelled && held->tunnelled;
       best.reset();
       result.message = absl::StrCat(why, "; half-planes: ",
-                                    held->tunnelled ? "tunnels too" : result.message);
+                                    held->tunnelled ? "tunnels too: " + held->where : result.message);
     }
   }
   if (best.has_value()) {
@@ -406,21 +406,29 @@ absl::StatusOr<TrajectoryRefiner::Rounds> TrajectoryRefiner::RunRounds(
       const InflatedObstacle& o = p.obstacles[i];
       for (int j = 0; j < num_points; ++j) {
         violated |= !near[i][j] && o.SignedDistance(now[j]).value < 0.5 * p.safety_margin;
-        tunnelled |= j + 1 < num_points && o.Tunnels(now[j], now[j + 1]);
+        if (!tunnelled && j + 1 < num_points && o.Tunnels(now[j], now[j + 1])) {
+          tunnelled = true;
+          out.where = absl::StrFormat(
+              "points %d and %d, (%.3f, %.3f) -> (%.3f, %.3f), pass through obstacle %d", j, j + 1,
+              now[j].x(), now[j].y(), now[j + 1].x(), now[j + 1].y(), static_cast<int>(i));
+        }
       }
     }
     add_near(now);
     out.tunnelled = tunnelled;
     out.best.reset();
-    if (tunnelled) {
-      out.best = *std::move(r);
-      break;
-    }
+    // A violation first: points inside an obstacle not imposed on them also
+    // make their segments look like tunnels.
     if (violated) {  // again from the (collision-free) start, with more constraints
       guess = start;
+      out.tunnelled = false;
       result->message =
           absl::StrCat("after ", round + 1, " rounds a point is near an obstacle not imposed there");
       continue;
+    }
+    if (tunnelled) {
+      out.best = *std::move(r);
+      break;
     }
     result->message.clear();
     guess = r->knots;

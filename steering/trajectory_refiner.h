@@ -206,6 +206,7 @@ class TrajectoryRefiner {
   struct Rounds {
     std::optional<CollocationResult> best;  // the last converged round
     bool tunnelled = false;                 // it tunnels between two points
+    std::string where;                      // which (for the message)
   };
   absl::StatusOr<Rounds> RunRounds(const RefinementProblem& p,
                                    const std::vector<const PathConstraint*>& fixed,

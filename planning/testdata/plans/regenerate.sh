@@ -18,3 +18,16 @@ json.dump(out, open(f"planning/testdata/plans/{name}_fmt_pff_1000_seed1.json", "
           separators=(",", ":"))
 PY
 done
+# Kinodynamic FMT*'s slow 300-sample plan of di_forest (the refinement's
+# near-set regression test, planning/refine_test.cc).
+bazel-bin/tools/plan --scenario=data/scenarios/di_forest.json --planner=fmt --samples=300 \
+    --seed=1 --refine=false --out=/tmp/plan_di_forest_fmt >/dev/null
+python3 - <<'PY'
+import json
+r = json.load(open("/tmp/plan_di_forest_fmt/result.json"))
+out = {"format": "kinoplan.plan/1", "scenario": "data/scenarios/di_forest.json",
+       "planner": r["planner"], "samples": r["samples"], "seed": r["seed"],
+       "cost": r["cost"], "solution": r["solution"]}
+json.dump(out, open("planning/testdata/plans/di_forest_fmt_300_seed1.json", "w"),
+          separators=(",", ":"))
+PY
