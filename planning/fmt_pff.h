@@ -63,9 +63,10 @@
 //   short keeps the best so far, kSolved if any). Without a time limit one
 //   batch of fmt.num_samples (a fixed-n run). Why: a planner that gets
 //   better with its budget; the batches are monotone by construction and,
-//   measured, each doubling lowers the median cost (fixed n, seeds 1-10:
-//   di_forest 16.01 / 14.29 / 13.79 / 13.44, di_walls 26.80 / 25.58 /
-//   25.03 / 24.82 at n = 250 / 500 / 1000 / 2000; docs/results/README.md). Not reused across batches: the
+//   measured, each doubling lowers the median cost (fixed n, seeds 1-10,
+//   deviations 1, 2 and 5: di_forest 14.66 / 13.46 / 12.58 / 12.39,
+//   di_walls 25.64 / 24.78 / 24.25 / 24.09 at n = 250 / 500 / 1000 / 2000;
+//   docs/results/issue9/fmt_pff_fixed_n.txt). Not reused across batches: the
 //   tree and neighbour lists (r changes with n; FMT's order is no prefix);
 //   reusing earlier trees' states in the rewire graph was measured (di_walls
 //   24.99 -> 24.94 at 1.3-2.6x the rewire time) and not adopted.
