@@ -121,6 +121,13 @@ Trajectory FromArrays(const System& system, const Array& t, const Array& x, cons
   return traj;
 }
 
+// {"t", "x", "u"} of a trajectory, added to `d`.
+py::dict WithArrays(py::dict d, const Trajectory& traj) {
+  py::tuple a = Arrays(traj);
+  d["t"] = a[0], d["x"] = a[1], d["u"] = a[2];
+  return d;
+}
+
 py::object JsonToPython(const nlohmann::json& j) {
   return py::module_::import("json").attr("loads")(j.dump());
 }
@@ -312,7 +319,6 @@ PYBIND11_MODULE(kinoplan, m) {
           f = RefinePlan(setup->problem(), setup->exact_checker(), traj);
         }
         if (!f.ok()) Raise(f.status());
-        py::tuple a = Arrays(f->trajectory);
         py::dict d;
         d["applied"] = f->applied;
         d["status"] = f->status;
@@ -321,8 +327,7 @@ PYBIND11_MODULE(kinoplan, m) {
         d["time_s"] = f->time_s;
         d["intervals"] = f->intervals;
         d["iterations"] = f->iterations;
-        d["t"] = a[0], d["x"] = a[1], d["u"] = a[2];
-        return d;
+        return WithArrays(d, f->trajectory);
       },
       py::arg("scenario"), py::arg("t"), py::arg("x"), py::arg("u"),
       py::arg("model_dir") = py::none(),
@@ -359,13 +364,11 @@ PYBIND11_MODULE(kinoplan, m) {
           throw py::value_error("mode must be 'pff' or 'full', not '" + mode + "'");
         }
         if (!ok) return py::none();
-        py::tuple a = Arrays(edge.trajectory);
         py::dict d;
         d["cost"] = edge.cost;
         d["duration"] = edge.duration;
         d["end_error"] = edge.end_error;
-        d["t"] = a[0], d["x"] = a[1], d["u"] = a[2];
-        return d;
+        return WithArrays(d, edge.trajectory);
       },
       py::arg("scenario"), py::arg("from_state"), py::arg("to"), py::arg("mode") = "pff",
       py::arg("model_dir") = py::none(),

@@ -66,7 +66,7 @@ class WorkspaceConstraint final : public PathConstraint {
 };
 
 // A quadratic |p - c|^2 in [lower, upper], at the points in `imposed`: a
-// disc kept out (lower = (R + margin)^2) or a goal region kept in.
+// goal region kept in (upper = its radius squared, at the last point).
 class SquaredDistanceConstraint final : public PathConstraint {
  public:
   SquaredDistanceConstraint(const PositionVars& pv, Eigen::Vector2d c, double lower,

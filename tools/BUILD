@@ -258,7 +258,6 @@ cc_library(
         "//base:atomic_file",
         "//collision:scenario",
         "//planning:planner_registry",
-        "//planning:solution_check",
         "//third_party:absl_flags",
         "//third_party:absl_strings",
     ],

@@ -18,7 +18,6 @@
 #include "base/atomic_file.h"
 #include "collision/scenario.h"
 #include "planning/planner_registry.h"
-#include "planning/solution_check.h"
 #include "tools/cli.h"
 #include "tools/plan_lib.h"
 #include "tools/svg.h"
