@@ -89,11 +89,13 @@ class Search {
     }
     Settle(0, 0.0, Arrival{});
     Edge edge;
+    int64_t pops = 0;
     while (!heap_.empty()) {
       if (deadline_.Expired()) {
         out.timed_out = true;
         break;
       }
+      deadline_.Progress("rewiring", ++pops, 0);
       Entry e = heap_.top();
       heap_.pop();
       if (settled_[e.to]) continue;

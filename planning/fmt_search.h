@@ -65,6 +65,7 @@ class FmtSearch {
     int z = SampleSet::kStart;
     while (true) {
       if (deadline_.Expired()) return TimedOut();
+      deadline_.Progress("expanding", expansions_, static_cast<int64_t>(node_of_.size()));
       ++expansions_;
       if (Expand(z)) return Solved();
       if (!NextZ(&z)) return deadline_.Expired() ? TimedOut() : Exhausted();

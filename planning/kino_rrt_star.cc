@@ -56,6 +56,7 @@ class RrtSearch {
         timed_out = true;
         break;
       }
+      deadline_.Progress("iterating", it, options_.max_iterations);
       ++result_->stats.samples;
       Eigen::Vector2d p;
       if (!sampler_.Sample(&rng_, &p)) break;

@@ -27,6 +27,10 @@ absl::Status Termination::Validate() const {
     return absl::InvalidArgumentError(
         absl::StrCat("termination.time_limit_s: must be > 0, got ", time_limit_s));
   }
+  if (progress && !(progress_interval_s > 0 && std::isfinite(progress_interval_s))) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "termination.progress_interval_s: must be > 0 and finite, got ", progress_interval_s));
+  }
   return absl::OkStatus();
 }
 
@@ -55,7 +59,8 @@ class ScopedStopRequest {
 }  // namespace
 
 PlannerResult Planner::Solve(const PlanningProblem& problem, const Termination& termination) {
-  const internal::Deadline deadline(termination.time_limit_s);
+  const internal::Deadline deadline(termination.time_limit_s, termination.progress,
+                                   termination.progress_interval_s);
   PlannerResult result;
   absl::Status s = problem.Validate();
   if (s.ok()) s = termination.Validate();

@@ -30,9 +30,12 @@
 
 #include <chrono>
 #include <cstdint>
+#include <cstring>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -49,11 +52,31 @@ enum class PlannerStatus { kSolved, kNoSolution, kTimedOut, kInvalidInput };
 // "solved", "no_solution", "timed_out", "invalid_input".
 const char* PlannerStatusName(PlannerStatus status);
 
-// When to stop, besides the planner's own sample / iteration budget.
+// Where a long run stands, for a person watching it (tools print it on
+// stderr: tools/plan_lib.h ProgressPrinter). Phases: "sampling" (drawing
+// collision-free samples), "neighbours" (neighbour lists), "expanding" (the
+// FMT* wavefront: done = samples expanded), "rewiring" (fmt_pff's exact
+// rewire: done = states popped, total unknown), "iterating" (Kino-RRT*).
+struct ProgressUpdate {
+  const char* phase = "";
+  int64_t done = 0;
+  int64_t total = 0;             // <= 0: not known
+  double elapsed_s = 0.0;        // since Solve() started
+  double phase_elapsed_s = 0.0;  // since this phase (of this batch) started
+  double time_limit_s = std::numeric_limits<double>::infinity();
+};
+
+// When to stop, besides the planner's own sample / iteration budget, and
+// whom to tell how far it got.
 struct Termination {
   // Wall-clock budget in seconds (+inf: none). FMT* variants that run out of
   // time return kTimedOut; Kino-RRT* returns its best solution so far.
   double time_limit_s = std::numeric_limits<double>::infinity();
+  // Called from the planner's thread at most once per progress_interval_s
+  // (the first call after that long), never for a run that ends sooner.
+  // Progress is never part of a result: plans are the same with or without.
+  std::function<void(const ProgressUpdate&)> progress;
+  double progress_interval_s = 1.0;  // > 0 when progress is set
 
   absl::Status Validate() const;
 };
@@ -127,17 +150,60 @@ class Stopwatch {
   std::chrono::steady_clock::time_point start_;
 };
 
-// A time limit on a stopwatch started at construction.
+// A time limit on a stopwatch started at construction: the run's clock,
+// which the planners poll between their steps. It also carries the run's
+// progress report (Termination::progress): Progress(phase, done, total) is
+// a no-op without one, and otherwise reads the clock and reports at most
+// once per interval. Planners call it once per step of their outer loops
+// (one FMT* expansion, one Kino-RRT* iteration), never inside the hot
+// SegCost loops.
 class Deadline {
  public:
   explicit Deadline(double limit_s) : limit_s_(limit_s) {}
+  Deadline(double limit_s, std::function<void(const ProgressUpdate&)> progress,
+           double progress_interval_s)
+      : limit_s_(limit_s),
+        progress_(std::move(progress)),
+        interval_s_(progress_interval_s),
+        next_report_s_(progress_interval_s) {}
   bool Expired() const { return watch_.Seconds() > limit_s_; }
   double elapsed_s() const { return watch_.Seconds(); }
   double limit_s() const { return limit_s_; }
 
+  // `phase`: a string literal (ProgressUpdate's phases). A phase starts when
+  // it differs from the last call's or `done` went down (a new batch).
+  void Progress(const char* phase, int64_t done, int64_t total) const {
+    if (!progress_) return;
+    const double now = watch_.Seconds();
+    if (phase_ == nullptr || std::strcmp(phase, phase_) != 0 || done < last_done_) {
+      phase_ = phase;
+      phase_start_s_ = now;
+    }
+    last_done_ = done;
+    if (now < next_report_s_) return;
+    next_report_s_ = now + interval_s_;
+    ProgressUpdate u;
+    u.phase = phase;
+    u.done = done;
+    u.total = total;
+    u.elapsed_s = now;
+    u.phase_elapsed_s = now - phase_start_s_;
+    u.time_limit_s = limit_s_;
+    progress_(u);
+  }
+
  private:
   double limit_s_;
   Stopwatch watch_;
+  std::function<void(const ProgressUpdate&)> progress_;
+  double interval_s_ = 1.0;
+  // Progress bookkeeping: mutable because the run's clock is passed as a
+  // const reference everywhere; a Deadline belongs to one Solve() on one
+  // thread.
+  mutable double next_report_s_ = 0.0;
+  mutable const char* phase_ = nullptr;
+  mutable double phase_start_s_ = 0.0;
+  mutable int64_t last_done_ = 0;
 };
 
 }  // namespace internal

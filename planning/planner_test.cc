@@ -126,6 +126,42 @@ TEST_P(PlannerContractTest, TimeLimitIsHonoured) {
   EXPECT_LT(r.stats.total_s, 0.5);
 }
 
+// Progress reports (Termination::progress) change nothing in the plan; every
+// report is well formed (a known phase, done <= total when known, clocks
+// that do not run backwards) and the main loop reports its step count.
+TEST_P(PlannerContractTest, ProgressReportsLeaveThePlanUnchanged) {
+  const auto& [planner_name, scenario, seed] = GetParam();
+  if (seed != 1 || scenario != "di_forest") GTEST_SKIP() << "once per planner";
+  auto p = LoadPlanningSetup("data/scenarios/di_forest.json", {}).value();
+  const PlannerResult quiet = NewPlanner(planner_name, 300, seed)->Solve(p->problem(), Termination{});
+  std::vector<ProgressUpdate> updates;
+  Termination watched;
+  watched.progress = [&updates](const ProgressUpdate& u) { updates.push_back(u); };
+  watched.progress_interval_s = 1e-9;  // every step
+  const PlannerResult loud = NewPlanner(planner_name, 300, seed)->Solve(p->problem(), watched);
+  ExpectSamePlan(quiet, loud);
+  ASSERT_FALSE(updates.empty());
+  const std::vector<std::string> phases = {"sampling", "expanding", "rewiring", "iterating"};
+  int64_t main_loop_steps = 0;
+  for (size_t i = 0; i < updates.size(); ++i) {
+    const ProgressUpdate& u = updates[i];
+    EXPECT_NE(std::find(phases.begin(), phases.end(), std::string(u.phase)), phases.end())
+        << u.phase;
+    EXPECT_GE(u.done, 0);
+    if (u.total > 0) EXPECT_LE(u.done, u.total) << u.phase;
+    EXPECT_GE(u.phase_elapsed_s, 0.0);
+    EXPECT_LE(u.phase_elapsed_s, u.elapsed_s);
+    if (i > 0) EXPECT_GE(u.elapsed_s, updates[i - 1].elapsed_s);
+    const std::string phase = u.phase;
+    if (phase == "expanding" || phase == "iterating") main_loop_steps = std::max(main_loop_steps, u.done);
+  }
+  EXPECT_GT(main_loop_steps, 0);
+  // Bad interval: refused, not a busy loop.
+  watched.progress_interval_s = 0.0;
+  EXPECT_EQ(NewPlanner(planner_name, 300, seed)->Solve(p->problem(), watched).status,
+            PlannerStatus::kInvalidInput);
+}
+
 INSTANTIATE_TEST_SUITE_P(AllPlanners, PlannerContractTest,
                          testing::Combine(testing::ValuesIn(PlannerNames()),
                                           testing::Values("di_forest", "di_walls"),

@@ -36,7 +36,10 @@ DrawOutcome DrawSamples(const PlanningProblem& problem, bool full_states, int n,
   PositionSampler positions(*problem.collision);
   FullStateSampler states(problem);
   for (*drawn = 0; *drawn < n; ++*drawn) {
-    if ((*drawn & 255) == 255 && deadline.Expired()) return DrawOutcome::kTimedOut;
+    if ((*drawn & 255) == 255) {
+      if (deadline.Expired()) return DrawOutcome::kTimedOut;
+      deadline.Progress("sampling", *drawn, n);
+    }
     if (full_states) {
       StateVector x;
       if (!states.Sample(rng, &x)) return DrawOutcome::kWorkspaceFull;

@@ -78,6 +78,8 @@ ABSL_FLAG(double, time_limit, 2.0,
           "wall-clock budget [s] of every anytime planner per run (0 = none)");
 ABSL_FLAG(bool, refine, false, "also refine every solution (series <planner>+refine)");
 ABSL_FLAG(double, radius, 0.0, "connection radius for all planners (0 = the default rule)");
+ABSL_FLAG(double, progress_s, 2.0,
+          "seconds between progress lines on stderr inside one long run; 0: none");
 ABSL_FLAG(std::string, model_dir, "", "learned steering models (systems that need them)");
 ABSL_FLAG(std::string, out, "", "output directory");
 
@@ -269,6 +271,7 @@ int CompareMain(int argc, char** argv) {
         req.config.seed = seed;
         req.config.radius = absl::GetFlag(FLAGS_radius);
         if (anytime && time_limit > 0) req.time_limit_s = time_limit;
+        req.progress_s = absl::GetFlag(FLAGS_progress_s);
         absl::StatusOr<std::unique_ptr<Planner>> p = MakePlanner(req);
         if (!p.ok()) return Bad(std::string(p.status().message()));
         const PlannerResult r = (*p)->Solve(problem, req.MakeTermination());

@@ -1,10 +1,14 @@
 #include "tools/plan_lib.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <limits>
 
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
 #include "planning/planner.h"
 #include "planning/solution_check.h"
 #include "learning/car_model.h"
@@ -39,6 +43,10 @@ absl::Status PlanRequest::Validate() const {
     return absl::InvalidArgumentError(
         absl::StrCat("--time_limit: must be > 0 seconds, got ", time_limit_s));
   }
+  if (!(progress_s >= 0) || !std::isfinite(progress_s)) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("--progress_s: must be finite and >= 0 (0 = none), got ", progress_s));
+  }
   if (!(c.steer_tolerance > 0) || !std::isfinite(c.steer_tolerance)) {
     return absl::InvalidArgumentError(
         absl::StrCat("--steer_tolerance: must be finite and > 0, got ", c.steer_tolerance));
@@ -57,7 +65,30 @@ absl::Status PlanRequest::Validate() const {
 Termination PlanRequest::MakeTermination() const {
   Termination t;
   t.time_limit_s = time_limit_s;
+  if (progress_s > 0) {
+    t.progress_interval_s = progress_s;
+    t.progress = [name = planner](const ProgressUpdate& u) {
+      std::fprintf(stderr, "%s\n", FormatProgress(name, u).c_str());
+    };
+  }
   return t;
+}
+
+std::string FormatProgress(const std::string& planner, const ProgressUpdate& u) {
+  std::string line = absl::StrCat(planner, ": ", u.phase, " ", u.done);
+  if (u.total > 0) {
+    absl::StrAppend(&line, " / ", u.total,
+                    absl::StrFormat(" (%.1f %%)", 100.0 * static_cast<double>(u.done) /
+                                                      static_cast<double>(u.total)));
+  }
+  absl::StrAppend(&line, absl::StrFormat(", %.1f s elapsed", u.elapsed_s));
+  double eta = std::numeric_limits<double>::infinity();
+  if (u.total > 0 && u.done > 0 && u.done <= u.total) {
+    eta = u.phase_elapsed_s / static_cast<double>(u.done) * static_cast<double>(u.total - u.done);
+  }
+  if (std::isfinite(u.time_limit_s)) eta = std::min(eta, std::max(0.0, u.time_limit_s - u.elapsed_s));
+  if (std::isfinite(eta)) absl::StrAppend(&line, absl::StrFormat(", ETA %.0f s", std::ceil(eta)));
+  return line;
 }
 
 absl::StatusOr<std::unique_ptr<Planner>> MakePlanner(const PlanRequest& r) {

@@ -42,11 +42,20 @@ struct PlanRequest {
   std::string planner = "fmt_pff";  // PlannerNames()
   PlannerConfig config;             // samples, seed, radius, ... (the flags)
   double time_limit_s = std::numeric_limits<double>::infinity();
+  // Seconds between progress lines on stderr during a long Solve() (the
+  // first after that long: a short run prints none); 0: none.
+  double progress_s = 0.0;
 
   // InvalidArgument naming the flag (--planner, --samples, ...).
   absl::Status Validate() const;
   Termination MakeTermination() const;
 };
+
+// One progress line of `planner` (Termination::progress), e.g.
+// "fmt_pff: expanding 12000 / 40000 (30.0 %), 41.2 s elapsed, ETA 95 s".
+// The ETA is this phase's, extrapolated linearly from its rate so far, and
+// never beyond the time limit; a phase without a known total has none.
+std::string FormatProgress(const std::string& planner, const ProgressUpdate& update);
 
 // Validate(), then the registry's planner; InvalidArgument for an unknown
 // planner name or bad options.

@@ -16,6 +16,8 @@ expect_rc() {  # expected_rc command...
 # --refine=false: the planner's own output (the refined default is tested below).
 expect_rc 0 "$PLAN" --scenario="$FOREST" --planner=fmt_pff --samples=400 --seed=3 --refine=false \
   --out="$T/a"
+# A run shorter than --progress_s (default 2 s) prints no progress line.
+! grep -q ': expanding' "$T/stderr" || fail "progress line in a short run"
 python3 - "$T/a/result.json" <<'PY'
 import json, sys
 j = json.load(open(sys.argv[1]))
@@ -69,9 +71,14 @@ PY
 grep -q "#1f3fbf" "$T/r/plan.svg" || fail "plan.svg has no refined solution"
 grep -q "#e0201b" "$T/r/plan.svg" || fail "plan.svg has no planner solution"
 
-# Determinism: identical apart from the timing fields.
+# Determinism: identical apart from the timing fields; run b also reports
+# progress on stderr (a line at every step), which must change nothing.
 expect_rc 0 "$PLAN" --scenario="$FOREST" --planner=fmt_pff --samples=400 --seed=3 --refine=false \
-  --out="$T/b"
+  --progress_s=0.000001 --out="$T/b"
+grep -Eq '^fmt_pff: expanding [0-9]+ / 402 \([0-9.]+ %\), [0-9.]+ s elapsed, ETA [0-9]+ s$' \
+  "$T/stderr" || { cat "$T/stderr" >&2; fail "no progress line with --progress_s"; }
+expect_rc 2 "$PLAN" --scenario="$FOREST" --planner=fmt_pff --progress_s=-1 --out="$T/x"
+grep -q -- "--progress_s" "$T/stderr" || fail "bad --progress_s not named"
 expect_rc 0 "$PLAN" --scenario="$FOREST" --planner=fmt_pff --samples=400 --seed=4 --refine=false \
   --out="$T/c"
 expect_rc 0 "$PLAN" --scenario="$FOREST" --planner=fmt_pff --samples=400 --seed=3 --out="$T/r2"
