@@ -203,14 +203,20 @@ class PffBatches {
     result_->samples.assign(samples_.positions().begin() + 2, samples_.positions().end());
   }
 
-  // The new best solution refined (planning/refine.h); the best refinement
-  // is kept in result->refinement.
+  // The new best solution refined (planning/refine.h) within what is left
+  // of the time limit; the best refinement is kept in result->refinement.
   void RefineBest() {
+    RefineOptions options = o_.refine_options;
+    if (std::isfinite(deadline_.limit_s())) {
+      const double left = deadline_.limit_s() - deadline_.elapsed_s();
+      if (!(left > 0)) return;
+      options.time_limit_s = std::min(options.time_limit_s, left);
+    }
     int edges = 0;  // the solution's edges: the goal node's depth
     for (int v = result_->goal_node; v > 0; v = result_->tree.node(v).parent) ++edges;
     absl::StatusOr<RefinedPlan> refined =
         RefinePlan(problem_, refine_checker_, result_->tree.PathTo(result_->goal_node), edges,
-                   o_.refine_options);
+                   options);
     // The tree's path passes CheckSolution (Solve() extracts the same): a
     // refusal is a broken invariant.
     KINOPLAN_CHECK(refined.ok()) << refined.status().message();

@@ -44,6 +44,7 @@ absl::StatusOr<std::unique_ptr<Planner>> MakeFmtPff(const PlannerConfig& c) {
   o.fmt.num_samples = c.samples;
   o.refine = c.refine_checker != nullptr;
   o.refine_checker = c.refine_checker;
+  o.refine_options.time_limit_s = c.refine_time_limit_s;
   return Validated<FmtPff>(o);
 }
 

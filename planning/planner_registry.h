@@ -47,6 +47,8 @@ struct PlannerConfig {
   // checker (the exact one, margin 0) and reports the best refinement in
   // PlannerResult::refinement; other planners ignore it. Must outlive Solve().
   const CollisionChecker* refine_checker = nullptr;
+  // Wall-clock budget of each refinement (RefineOptions::time_limit_s).
+  double refine_time_limit_s = std::numeric_limits<double>::infinity();
 };
 
 // The memory budget of one planner run (README "Reliability"; issue 10).

@@ -18,6 +18,10 @@ absl::Status RefineOptions::Validate() const {
         absl::StrCat("RefineOptions: safety_margin = ", safety_margin, " must be finite, >= 0"));
   }
   if (retries < 0) return absl::InvalidArgumentError("RefineOptions: retries must be >= 0");
+  if (!(time_limit_s > 0)) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("RefineOptions: time_limit_s = ", time_limit_s, " must be > 0"));
+  }
   return absl::OkStatus();
 }
 
@@ -45,10 +49,16 @@ absl::StatusOr<RefinedPlan> RefinePlan(const PlanningProblem& problem,
     return absl::InvalidArgumentError(
         absl::StrCat("RefinePlan: plan does not pass the solution check: ", s.message()));
   }
+  const auto elapsed_s = [started] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  };
   const auto finish = [&](RefinedPlan r) {
-    r.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    r.time_s = elapsed_s();
     return r;
   };
+  const auto out_of_time = [&] { return elapsed_s() > options.time_limit_s; };
+  const std::string out_of_time_status =
+      absl::StrFormat("not refined: the time limit of %g s passed", options.time_limit_s);
   out.trajectory = plan;
   out.cost_after = out.cost_before;
   absl::StatusOr<std::unique_ptr<TrajectoryRefiner>> refiner =
@@ -66,9 +76,14 @@ absl::StatusOr<RefinedPlan> RefinePlan(const PlanningProblem& problem,
   rp.goal_tolerance = problem.goal_tolerance;
   rp.goal_state = problem.goal_state;
   rp.edges = edges;
+  if (std::isfinite(options.time_limit_s)) (*refiner)->set_stop_request(out_of_time);
   const int n0 = (*refiner)->MeshIntervals(plan.duration(), edges);
   std::string why;
   for (int attempt = 0; attempt <= options.retries; ++attempt) {
+    if (out_of_time()) {
+      why = out_of_time_status;
+      break;
+    }
     rp.intervals = std::min(10000, n0 << attempt);
     rp.safety_margin = options.safety_margin * (1 << attempt);
     ++out.attempts;
@@ -77,6 +92,10 @@ absl::StatusOr<RefinedPlan> RefinePlan(const PlanningProblem& problem,
     out.intervals = r->intervals;
     out.iterations += r->iterations;
     out.rounds += r->rounds;
+    if (!r->ok() && out_of_time()) {
+      why = out_of_time_status;
+      break;
+    }
     if (!r->ok() && r->crosses) {  // as a failed check: finer and wider
       why = absl::StrFormat("not refined: attempt %d (N = %d, margin %.3g m): %s", attempt + 1,
                             rp.intervals, rp.safety_margin, r->message);

@@ -24,14 +24,15 @@
 //     cross an obstacle between their collocation points: RefinementResult::
 //     crosses), up to options.retries more attempts, each with
 //     twice the mesh and twice the margin. If none passes, or Ipopt fails,
-//     or the refined cost is higher, the plan is returned unchanged and
-//     `status` says why.
+//     or the refined cost is higher, or options.time_limit_s passes, the
+//     plan is returned unchanged and `status` says why.
 // So the returned trajectory always passes CheckSolution and its cost never
 // exceeds the plan's. Uses only problem.system, cost, start and goal_*
 // (no steering: callers without a planner may leave it unset).
 #ifndef KINOPLAN_PLANNING_REFINE_H_
 #define KINOPLAN_PLANNING_REFINE_H_
 
+#include <limits>
 #include <string>
 
 #include "absl/status/status.h"
@@ -50,6 +51,11 @@ struct RefineOptions {
   SolutionCheckOptions check;  // the acceptance check (the planner's resolution)
   double safety_margin = 0.03;  // [m] first attempt's clearance at knots and midpoints
   int retries = 2;              // further attempts after a failed check (>= 0)
+  // Wall-clock budget [s] of the whole refinement, all attempts (> 0; +inf:
+  // none, then only Ipopt's own max_cpu_time per solve bounds it). When it
+  // passes, Ipopt stops at its next iteration and the plan is returned
+  // unchanged, `status` saying so.
+  double time_limit_s = std::numeric_limits<double>::infinity();
   absl::Status Validate() const;
 };
 

@@ -169,6 +169,23 @@ TEST(RefinePlanTest, WhenIpoptFailsThePlanIsReturnedUnchangedWithTheReason) {
   EXPECT_EQ(r->trajectory.u, p->plan.u);
 }
 
+TEST(RefinePlanTest, ATimeLimitStopsIpoptAndReturnsThePlanUnchanged) {
+  const std::unique_ptr<StoredPlan> p = Load("car_forest");  // about 50 ms unlimited
+  RefineOptions o;
+  o.time_limit_s = 0.002;
+  absl::StatusOr<RefinedPlan> r = RefinePlan(p->problem, *p->exact, p->plan, 0, o);
+  ASSERT_TRUE(r.ok()) << r.status();
+  EXPECT_FALSE(r->applied);
+  EXPECT_NE(r->status.find("time limit"), std::string::npos) << r->status;
+  EXPECT_EQ(r->cost_after, r->cost_before);
+  EXPECT_EQ(r->trajectory.x, p->plan.x);
+  EXPECT_EQ(r->trajectory.u, p->plan.u);
+  EXPECT_LT(r->time_s, 2.0);  // generous: stopped, not a speed claim
+  o.time_limit_s = 0.0;
+  EXPECT_EQ(RefinePlan(p->problem, *p->exact, p->plan, 0, o).status().code(),
+            absl::StatusCode::kInvalidArgument);
+}
+
 TEST(RefinePlanTest, ACoarseMeshIsRetriedFinerAndNeverReturnsAnUncheckedTrajectory) {
   // A coarse mesh without any margin (no chord margin either): the curve
   // between knots and midpoints cuts the walls' corners; the retries double

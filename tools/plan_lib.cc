@@ -43,6 +43,10 @@ absl::Status PlanRequest::Validate() const {
     return absl::InvalidArgumentError(
         absl::StrCat("--time_limit: must be > 0 seconds, got ", time_limit_s));
   }
+  if (!(c.refine_time_limit_s > 0)) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "--refine_time_limit: must be > 0 seconds, got ", c.refine_time_limit_s));
+  }
   if (!(progress_s >= 0) || !std::isfinite(progress_s)) {
     return absl::InvalidArgumentError(
         absl::StrCat("--progress_s: must be finite and >= 0 (0 = none), got ", progress_s));
@@ -123,7 +127,8 @@ absl::StatusOr<PlanRun> RunPlan(PlanRequest request, const Scenario& scenario,
   absl::StatusOr<std::unique_ptr<Planner>> planner = MakePlanner(request);
   if (!planner.ok()) return absl::InvalidArgumentError(planner.status().message());
   absl::StatusOr<PlanOutcome> outcome =
-      PlanAndRefine(*run.setup, **planner, request.MakeTermination(), refine);
+      PlanAndRefine(*run.setup, **planner, request.MakeTermination(), refine,
+                    request.config.refine_time_limit_s);
   if (!outcome.ok()) return absl::InternalError(outcome.status().message());
   run.outcome = *std::move(outcome);
   const PlannerResult& result = run.outcome.result;
@@ -155,7 +160,8 @@ nlohmann::json TrajectoryJson(const Trajectory& traj) {
 }
 
 absl::StatusOr<PlanOutcome> PlanAndRefine(const PlanningSetup& setup, Planner& planner,
-                                          const Termination& termination, bool refine) {
+                                          const Termination& termination, bool refine,
+                                          double refine_time_limit_s) {
   PlanOutcome out;
   out.result = planner.Solve(setup.problem(), termination);
   // A planner made with PlannerConfig::refine_checker (fmt_pff) refined each
@@ -170,8 +176,10 @@ absl::StatusOr<PlanOutcome> PlanAndRefine(const PlanningSetup& setup, Planner& p
   int edges = 0;  // the solution's edges: the goal node's depth
   for (int v = out.result.goal_node; v > 0; v = out.result.tree.node(v).parent) ++edges;
   const internal::Stopwatch watch;
+  RefineOptions options;
+  options.time_limit_s = refine_time_limit_s;
   absl::StatusOr<RefinedPlan> refined =
-      RefinePlan(setup.problem(), setup.exact_checker(), out.result.solution, edges);
+      RefinePlan(setup.problem(), setup.exact_checker(), out.result.solution, edges, options);
   out.refine_s = watch.Seconds();
   if (!refined.ok()) {
     return absl::InternalError(absl::StrCat("refinement refused the planner's solution: ",

@@ -100,8 +100,11 @@ struct PlanOutcome {
 // one is the outcome's, nothing is refined twice; result.solution stays the
 // planner's tree path. InvalidArgument only for a refinement
 // input the planner should never produce (a bug: the tools report it).
-absl::StatusOr<PlanOutcome> PlanAndRefine(const PlanningSetup& setup, Planner& planner,
-                                          const Termination& termination, bool refine);
+// The refinement after the planner gets `refine_time_limit_s` of wall time
+// (RefineOptions::time_limit_s).
+absl::StatusOr<PlanOutcome> PlanAndRefine(
+    const PlanningSetup& setup, Planner& planner, const Termination& termination, bool refine,
+    double refine_time_limit_s = std::numeric_limits<double>::infinity());
 
 // One plan as //tools:plan makes it (the Python module makes the same): the
 // setup of `scenario` (MakeToolSetup with `model_dir_flag`), the planner of

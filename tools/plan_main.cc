@@ -34,6 +34,9 @@ ABSL_FLAG(double, steer_tolerance, 0.3, "inexact PFF edges must end this close t
 ABSL_FLAG(double, collision_resolution, 0.01,
           "time step [s] of the planners' densified collision polyline; 0 = edge samples only "
           "(for measurements)");
+ABSL_FLAG(double, refine_time_limit, 60.0,
+          "wall-clock budget [s] of the refinement (with --refine); when it passes the "
+          "planner's solution is returned unrefined, result.json's refinement.status says so");
 ABSL_FLAG(double, progress_s, 2.0,
           "seconds between progress lines on stderr while planning (phase, count, ETA); a "
           "run shorter than that prints none; 0: none");
@@ -83,6 +86,7 @@ int PlanMain(int argc, char** argv, const std::string& fixed_planner) {
   req.config.max_radius = absl::GetFlag(FLAGS_max_radius);
   req.time_limit_s = absl::GetFlag(FLAGS_time_limit);
   req.progress_s = absl::GetFlag(FLAGS_progress_s);
+  req.config.refine_time_limit_s = absl::GetFlag(FLAGS_refine_time_limit);
   req.config.steer_tolerance = absl::GetFlag(FLAGS_steer_tolerance);
   req.config.collision_resolution_s = absl::GetFlag(FLAGS_collision_resolution);
   if (absl::Status s = req.Validate(); !s.ok()) return Bad(std::string(s.message()));

@@ -79,6 +79,18 @@ grep -Eq '^fmt_pff: expanding [0-9]+ / 402 \([0-9.]+ %\), [0-9.]+ s elapsed, ETA
   "$T/stderr" || { cat "$T/stderr" >&2; fail "no progress line with --progress_s"; }
 expect_rc 2 "$PLAN" --scenario="$FOREST" --planner=fmt_pff --progress_s=-1 --out="$T/x"
 grep -q -- "--progress_s" "$T/stderr" || fail "bad --progress_s not named"
+# The refinement's time budget: when it passes, the raw plan with the reason.
+expect_rc 0 "$PLAN" --scenario="$FOREST" --planner=fmt_pff --samples=400 --seed=3 \
+  --refine_time_limit=0.0005 --out="$T/rt"
+python3 - "$T/rt/result.json" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert j["refinement"]["applied"] is False, j["refinement"]
+assert "time limit" in j["refinement"]["status"], j["refinement"]
+assert j["solution_check"] == "ok"
+PY
+expect_rc 2 "$PLAN" --scenario="$FOREST" --planner=fmt_pff --refine_time_limit=0 --out="$T/x"
+grep -q -- "--refine_time_limit" "$T/stderr" || fail "bad --refine_time_limit not named"
 expect_rc 0 "$PLAN" --scenario="$FOREST" --planner=fmt_pff --samples=400 --seed=4 --refine=false \
   --out="$T/c"
 expect_rc 0 "$PLAN" --scenario="$FOREST" --planner=fmt_pff --samples=400 --seed=3 --out="$T/r2"
