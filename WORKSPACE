@@ -27,6 +27,15 @@ new_local_repository(
     path = "/usr/include/eigen3",
 )
 
+# OMPL (libompl-dev, 1.5.2): its headers live in /usr/include/ompl-1.5 and are
+# included as <ompl/...>. Only //planning/ompl (the OMPL bridge) and the
+# tools built on it depend on it.
+new_local_repository(
+    name = "ompl",
+    build_file = "//third_party:ompl.BUILD",
+    path = "/usr/include/ompl-1.5",
+)
+
 # The system Python's headers (python3-dev) for the extension module //python:kinoplan.so;
 # pybind11's headers (pybind11-dev) are in /usr/include.
 load("//third_party:python.bzl", "python_headers")

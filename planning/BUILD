@@ -403,6 +403,7 @@ cc_library(
         ":kino_rrt_star",
         ":planner",
         ":problem",
+        "//base:check",
         "//third_party:absl_status",
         "//third_party:absl_strings",
     ],

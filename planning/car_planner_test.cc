@@ -29,7 +29,7 @@ PlannerResult Plan(const PlanningSetup& s, int samples, uint64_t seed,
   PlannerConfig c;
   c.samples = samples;
   c.seed = seed;
-  return MakePlanner(planner, c).value()->Solve(s.problem(), stop);
+  return CorePlanners().Make(planner, c).value()->Solve(s.problem(), stop);
 }
 
 class CarPlannerTest : public testing::TestWithParam<std::string> {};
@@ -90,7 +90,7 @@ TEST(CarFmtPff, AnytimeBatchesAreCheckedAndNoWorseThanTheFirstBatch) {
 
 TEST(CarPlannerTest, OnlyPlannersWithoutTheFullTpbvpApply) {
   const std::unique_ptr<PlanningSetup> s = CarForest();
-  const std::vector<std::string> applicable = ApplicablePlanners(s->problem());
+  const std::vector<std::string> applicable = CorePlanners().Applicable(s->problem());
   const auto has = [&](const char* n) {
     return std::find(applicable.begin(), applicable.end(), n) != applicable.end();
   };

@@ -1,9 +1,11 @@
 #include "planning/planner_registry.h"
 
+#include <set>
 #include <utility>
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "base/check.h"
 #include "planning/fmt_pff.h"
 #include "planning/fmt_star.h"
 #include "planning/kino_rrt_star.h"
@@ -59,8 +61,8 @@ absl::StatusOr<std::unique_ptr<Planner>> MakeKinoRrtStar(const PlannerConfig& c)
 
 }  // namespace
 
-const std::vector<PlannerEntry>& PlannerEntries() {
-  static const std::vector<PlannerEntry>* const entries = new std::vector<PlannerEntry>{
+const PlannerRegistry& CorePlanners() {
+  static const PlannerRegistry* const core = new PlannerRegistry({
       {"fmt_pff",
        "kinoplan's FMT*PFF: Algorithm 1 + radius floor 3 m + exact TPBVP rewire of the tree "
        "(exact steering) + doubling batches under a time limit; anytime",
@@ -72,19 +74,32 @@ const std::vector<PlannerEntry>& PlannerEntries() {
       {"fmt", "kinodynamic FMT*: samples full states, connects with the full TPBVP", false,
        &MakeFmtFull},
       {"kino_rrt_star", "Kino-RRT*: PFF extension, full-TPBVP rewiring; anytime", true,
-       &MakeKinoRrtStar},
-  };
-  return *entries;
+       &MakeKinoRrtStar, /*samples_are_iterations=*/true},
+  });
+  return *core;
 }
 
-std::vector<std::string> PlannerNames() {
+PlannerRegistry::PlannerRegistry(std::vector<PlannerEntry> entries) : entries_(std::move(entries)) {
+  std::set<std::string> names;
+  for (const PlannerEntry& e : entries_) {
+    KINOPLAN_CHECK(names.insert(e.name).second) << "planner \"" << e.name << "\" twice";
+  }
+}
+
+PlannerRegistry PlannerRegistry::With(const std::vector<PlannerEntry>& more) const {
+  std::vector<PlannerEntry> all = entries_;
+  all.insert(all.end(), more.begin(), more.end());
+  return PlannerRegistry(std::move(all));
+}
+
+std::vector<std::string> PlannerRegistry::Names() const {
   std::vector<std::string> names;
-  for (const PlannerEntry& e : PlannerEntries()) names.push_back(e.name);
+  for (const PlannerEntry& e : entries_) names.push_back(e.name);
   return names;
 }
 
-std::string PlannerNameList() {
-  const std::vector<std::string> names = PlannerNames();
+std::string PlannerRegistry::NameList() const {
+  const std::vector<std::string> names = Names();
   std::string list;
   for (size_t i = 0; i < names.size(); ++i) {
     if (i > 0) list += i + 1 == names.size() ? " or " : ", ";
@@ -93,17 +108,17 @@ std::string PlannerNameList() {
   return list;
 }
 
-const PlannerEntry* FindPlanner(absl::string_view name) {
-  for (const PlannerEntry& e : PlannerEntries()) {
+const PlannerEntry* PlannerRegistry::Find(absl::string_view name) const {
+  for (const PlannerEntry& e : entries_) {
     if (name == e.name) return &e;
   }
   return nullptr;
 }
 
-absl::Status CheckPlannerName(absl::string_view name) {
-  if (FindPlanner(name) != nullptr) return absl::OkStatus();
+absl::Status PlannerRegistry::CheckName(absl::string_view name) const {
+  if (Find(name) != nullptr) return absl::OkStatus();
   return absl::InvalidArgumentError(
-      absl::StrCat("unknown planner \"", name, "\" (", PlannerNameList(), ")"));
+      absl::StrCat("unknown planner \"", name, "\" (", NameList(), ")"));
 }
 
 std::string SampleBudgetNote() {
@@ -119,19 +134,19 @@ absl::Status CheckSampleBudget(int64_t samples) {
                       SampleBudgetNote(), kMaxPlannerSamples));
 }
 
-absl::StatusOr<std::unique_ptr<Planner>> MakePlanner(absl::string_view name,
-                                                     const PlannerConfig& config) {
-  if (absl::Status s = CheckPlannerName(name); !s.ok()) return s;
+absl::StatusOr<std::unique_ptr<Planner>> PlannerRegistry::Make(
+    absl::string_view name, const PlannerConfig& config) const {
+  if (absl::Status s = CheckName(name); !s.ok()) return s;
   if (absl::Status s = CheckSampleBudget(config.samples); !s.ok()) {
     return absl::InvalidArgumentError(absl::StrCat("samples: ", s.message()));
   }
-  return FindPlanner(name)->make(config);
+  return Find(name)->make(config);
 }
 
-std::vector<std::string> ApplicablePlanners(const PlanningProblem& problem,
-                                            const PlannerConfig& config) {
+std::vector<std::string> PlannerRegistry::Applicable(const PlanningProblem& problem,
+                                                     const PlannerConfig& config) const {
   std::vector<std::string> names;
-  for (const PlannerEntry& e : PlannerEntries()) {
+  for (const PlannerEntry& e : entries_) {
     absl::StatusOr<std::unique_ptr<Planner>> p = e.make(config);
     if (p.ok() && (*p)->CheckApplicable(problem).ok()) names.push_back(e.name);
   }

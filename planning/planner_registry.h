@@ -1,18 +1,24 @@
-// The planners by name: the ONE place planner names live. Tools (flags,
-// help, errors), tests, Python and the OMPL bridge build planners here.
+// The planners by name. A registry is a VALUE: the core's planners
+// (CorePlanners(), this library) and, for the tools, the OMPL bridge's
+// (planning/ompl/ompl_planners.h OmplPlannerEntries()) composed by the
+// caller with With(); nothing registers itself, nothing here knows OMPL.
+// Tools (flags, help, errors), tests and Python build planners from one.
 //
+//   const PlannerRegistry& core = CorePlanners();     // fmt_pff, fmt_pff_paper, fmt, kino_rrt_star
+//   PlannerRegistry all = core.With(OmplPlannerEntries());  // + ompl_sst, ompl_rrt, ompl_kpiece
 //   PlannerConfig c;  c.samples = 1000;  c.seed = 1;
-//   absl::StatusOr<std::unique_ptr<Planner>> p = MakePlanner("fmt_pff", c);
+//   absl::StatusOr<std::unique_ptr<Planner>> p = all.Make("fmt_pff", c);
 //   if (!p.ok()) { std::cerr << p.status().message(); return 2; }  // unknown name, bad option
 //   PlannerResult r = (*p)->Solve(setup->problem(), Termination{});
-//   for (const std::string& name : ApplicablePlanners(setup->problem())) { ... }
+//   for (const std::string& name : all.Applicable(setup->problem())) { ... }
 //
-// Each entry (planning/planner_registry.cc, kPlanners) has the name (equal
-// to the planner's Planner::name()), a one-line description, whether the
-// planner is anytime, and a factory from the generic PlannerConfig to the
-// planner's own options. Adding a planner is adding an entry. The config is
-// validated by the planner's options (their Validate(), e.g.
-// "fmt_star.num_samples: must be >= 1"), not a second time here.
+// Each entry (the core's: planning/planner_registry.cc, kPlanners) has the
+// name (equal to the planner's Planner::name()), a one-line description,
+// whether the planner is anytime, what `samples` counts for it, and a
+// factory from the generic PlannerConfig to the planner's own options.
+// Adding a planner is adding an entry. The config is validated by the
+// planner's options (their Validate(), e.g. "fmt_star.num_samples: must be
+// >= 1"), not a second time here.
 #ifndef KINOPLAN_PLANNING_PLANNER_REGISTRY_H_
 #define KINOPLAN_PLANNING_PLANNER_REGISTRY_H_
 
@@ -81,34 +87,52 @@ struct PlannerEntry {
   // Anytime: every improvement is logged (PlannerResult::anytime), so one
   // run under a time limit gives the cost-vs-time curve (Kino-RRT*:
   // `samples` are iterations; fmt_pff: the first batch, doubling while time
-  // remains); otherwise one run per sample count does.
+  // remains; OMPL's: iterations without a time limit); otherwise one run per
+  // sample count does.
   bool anytime;
   // The planner's options from the config, validated by them.
   absl::StatusOr<std::unique_ptr<Planner>> (*make)(const PlannerConfig& config);
+  // PlannerConfig::samples is an iteration budget (Kino-RRT*, OMPL's
+  // planners), not a sample count (the FMT* family).
+  bool samples_are_iterations = false;
 };
 
-// Every planner, in registry order (the order of help texts and lists).
-const std::vector<PlannerEntry>& PlannerEntries();
-std::vector<std::string> PlannerNames();
-// "fmt_pff, fmt_pff_paper, fmt or kino_rrt_star": the names as a sentence.
-std::string PlannerNameList();
-// nullptr for an unknown name.
-const PlannerEntry* FindPlanner(absl::string_view name);
-// OK for a known name, else InvalidArgument
-// `unknown planner "X" (fmt_pff, fmt_pff_paper, fmt or kino_rrt_star)`.
-absl::Status CheckPlannerName(absl::string_view name);
+class PlannerRegistry {
+ public:
+  // Names must be unique (checked).
+  explicit PlannerRegistry(std::vector<PlannerEntry> entries);
 
-// CheckPlannerName's InvalidArgument for an unknown name; the options'
-// InvalidArgument for a bad config.
-// config.samples beyond kMaxPlannerSamples is refused ("samples: ...").
-absl::StatusOr<std::unique_ptr<Planner>> MakePlanner(absl::string_view name,
-                                                     const PlannerConfig& config);
+  // This registry's entries followed by `more` (names unique, checked).
+  PlannerRegistry With(const std::vector<PlannerEntry>& more) const;
 
-// The planners (in registry order) whose CheckApplicable(problem) is OK with
-// `config`: e.g. only those that need no full-state TPBVP for a PFF-only
-// steering. Empty when the problem itself is invalid.
-std::vector<std::string> ApplicablePlanners(const PlanningProblem& problem,
-                                            const PlannerConfig& config = {});
+  // In registry order (the order of help texts and lists).
+  const std::vector<PlannerEntry>& entries() const { return entries_; }
+  std::vector<std::string> Names() const;
+  // "fmt_pff, fmt_pff_paper, fmt or kino_rrt_star": the names as a sentence.
+  std::string NameList() const;
+  // nullptr for an unknown name.
+  const PlannerEntry* Find(absl::string_view name) const;
+  // OK for a known name, else InvalidArgument
+  // `unknown planner "X" (fmt_pff, fmt_pff_paper, fmt or kino_rrt_star)`.
+  absl::Status CheckName(absl::string_view name) const;
+  // CheckName's InvalidArgument for an unknown name; the options'
+  // InvalidArgument for a bad config. config.samples beyond
+  // kMaxPlannerSamples is refused ("samples: ...").
+  absl::StatusOr<std::unique_ptr<Planner>> Make(absl::string_view name,
+                                                const PlannerConfig& config) const;
+  // The planners (in registry order) whose CheckApplicable(problem) is OK
+  // with `config`: e.g. only those that need no full-state TPBVP for a
+  // PFF-only steering. Empty when the problem itself is invalid.
+  std::vector<std::string> Applicable(const PlanningProblem& problem,
+                                      const PlannerConfig& config = {}) const;
+
+ private:
+  std::vector<PlannerEntry> entries_;
+};
+
+// kinoplan's own planners: fmt_pff, fmt_pff_paper, fmt, kino_rrt_star (a
+// constant table).
+const PlannerRegistry& CorePlanners();
 
 }  // namespace kinoplan
 

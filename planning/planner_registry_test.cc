@@ -29,30 +29,30 @@ PlannerConfig Config() {
 
 TEST(PlannerRegistryTest, NamesAreUniqueAndEachEntryMakesThePlannerItNames) {
   std::set<std::string> seen;
-  for (const PlannerEntry& e : PlannerEntries()) {
+  for (const PlannerEntry& e : CorePlanners().entries()) {
     EXPECT_TRUE(seen.insert(e.name).second) << e.name;
     EXPECT_NE(std::string(e.description), "") << e.name;
-    absl::StatusOr<std::unique_ptr<Planner>> p = MakePlanner(e.name, Config());
+    absl::StatusOr<std::unique_ptr<Planner>> p = CorePlanners().Make(e.name, Config());
     ASSERT_TRUE(p.ok()) << p.status();
     EXPECT_EQ((*p)->name(), e.name);
-    EXPECT_EQ(FindPlanner(e.name), &e);
+    EXPECT_EQ(CorePlanners().Find(e.name), &e);
   }
-  EXPECT_EQ(PlannerNames().size(), PlannerEntries().size());
-  EXPECT_EQ(FindPlanner("astar"), nullptr);
+  EXPECT_EQ(CorePlanners().Names().size(), CorePlanners().entries().size());
+  EXPECT_EQ(CorePlanners().Find("astar"), nullptr);
 }
 
 TEST(PlannerRegistryTest, TheConfigReachesThePlannersOptions) {
   const PlannerConfig c = Config();
   int checked = 0;
-  for (const std::string& name : PlannerNames()) {
-    std::unique_ptr<Planner> p = MakePlanner(name, c).value();
+  for (const std::string& name : CorePlanners().Names()) {
+    std::unique_ptr<Planner> p = CorePlanners().Make(name, c).value();
     const FmtStarOptions* fmt_options = nullptr;
     if (const auto* fmt = dynamic_cast<const FmtStar*>(p.get())) fmt_options = &fmt->options();
     if (const auto* pff = dynamic_cast<const FmtPff*>(p.get())) {
       fmt_options = &pff->options().fmt;
       EXPECT_EQ(pff->options().radius_floor, FmtPffOptions{}.radius_floor);
       EXPECT_EQ(pff->options().rewire_radius, FmtPffOptions{}.rewire_radius);
-      EXPECT_TRUE(FindPlanner(name)->anytime);
+      EXPECT_TRUE(CorePlanners().Find(name)->anytime);
     }
     if (fmt_options != nullptr) {
       const FmtStarOptions& o = *fmt_options;
@@ -74,7 +74,7 @@ TEST(PlannerRegistryTest, TheConfigReachesThePlannersOptions) {
       EXPECT_EQ(o.max_radius, c.max_radius);
       EXPECT_EQ(o.collision_resolution_s, c.collision_resolution_s);
       EXPECT_EQ(o.max_parent_attempts, KinoRrtStarOptions{}.max_parent_attempts);
-      EXPECT_TRUE(FindPlanner(name)->anytime);
+      EXPECT_TRUE(CorePlanners().Find(name)->anytime);
       ++checked;
     }
   }
@@ -82,30 +82,30 @@ TEST(PlannerRegistryTest, TheConfigReachesThePlannersOptions) {
 }
 
 TEST(PlannerRegistryTest, UnknownNameListsTheNames) {
-  absl::StatusOr<std::unique_ptr<Planner>> p = MakePlanner("rrt", {});
+  absl::StatusOr<std::unique_ptr<Planner>> p = CorePlanners().Make("rrt", {});
   ASSERT_FALSE(p.ok());
   EXPECT_EQ(p.status().code(), absl::StatusCode::kInvalidArgument);
-  EXPECT_EQ(p.status().message(), "unknown planner \"rrt\" (" + PlannerNameList() + ")");
+  EXPECT_EQ(p.status().message(), "unknown planner \"rrt\" (" + CorePlanners().NameList() + ")");
   // The sentence form of the list: "a, b or c".
-  const std::vector<std::string> names = PlannerNames();
+  const std::vector<std::string> names = CorePlanners().Names();
   ASSERT_GE(names.size(), 2u);
   std::string expected;
   for (size_t i = 0; i + 1 < names.size(); ++i) expected += (i ? ", " : "") + names[i];
   expected += " or " + names.back();
-  EXPECT_EQ(PlannerNameList(), expected);
+  EXPECT_EQ(CorePlanners().NameList(), expected);
 }
 
 TEST(PlannerRegistryTest, BadConfigIsInvalidArgumentFromThePlannersOptions) {
   PlannerConfig c;
   c.samples = 0;
-  for (const std::string& name : PlannerNames()) {
-    absl::StatusOr<std::unique_ptr<Planner>> p = MakePlanner(name, c);
+  for (const std::string& name : CorePlanners().Names()) {
+    absl::StatusOr<std::unique_ptr<Planner>> p = CorePlanners().Make(name, c);
     ASSERT_FALSE(p.ok()) << name;
     EXPECT_EQ(p.status().code(), absl::StatusCode::kInvalidArgument);
   }
   c = PlannerConfig{};
   c.steer_tolerance = -1;
-  const absl::StatusOr<std::unique_ptr<Planner>> p = MakePlanner("fmt_pff", c);
+  const absl::StatusOr<std::unique_ptr<Planner>> p = CorePlanners().Make("fmt_pff", c);
   ASSERT_FALSE(p.ok());
   EXPECT_NE(p.status().message().find("steer_tolerance"), std::string::npos) << p.status();
 }
@@ -118,11 +118,11 @@ TEST(PlannerRegistryTest, SamplesBeyondTheMemoryBudgetAreRefusedByEveryPlanner) 
             "100000000 would need about 2457.6 GB, more than the 4 GiB memory budget of a run "
             "at ~24 KB per sample, README \"Reliability\": at most 160000");
   PlannerConfig c;
-  for (const std::string& name : PlannerNames()) {
+  for (const std::string& name : CorePlanners().Names()) {
     c.samples = kMaxPlannerSamples;
-    EXPECT_TRUE(MakePlanner(name, c).ok()) << name;
+    EXPECT_TRUE(CorePlanners().Make(name, c).ok()) << name;
     c.samples = kMaxPlannerSamples + 1;
-    absl::StatusOr<std::unique_ptr<Planner>> p = MakePlanner(name, c);
+    absl::StatusOr<std::unique_ptr<Planner>> p = CorePlanners().Make(name, c);
     ASSERT_FALSE(p.ok()) << name;
     EXPECT_EQ(p.status().code(), absl::StatusCode::kInvalidArgument);
     EXPECT_EQ(p.status().message().substr(0, 29), "samples: 160001 would need ab") << p.status();

@@ -27,7 +27,7 @@ std::unique_ptr<Planner> NewPlanner(const std::string& name, int samples, uint64
   PlannerConfig config;
   config.samples = samples;
   config.seed = seed;
-  return MakePlanner(name, config).value();
+  return CorePlanners().Make(name, config).value();
 }
 
 // Samples that solve the shipped scenarios reliably and keep the suite fast.
@@ -127,7 +127,7 @@ TEST_P(PlannerContractTest, TimeLimitIsHonoured) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllPlanners, PlannerContractTest,
-                         testing::Combine(testing::ValuesIn(PlannerNames()),
+                         testing::Combine(testing::ValuesIn(CorePlanners().Names()),
                                           testing::Values("di_forest", "di_walls"),
                                           testing::Values(1, 2, 3)),
                          [](const testing::TestParamInfo<Param>& info) {
@@ -203,13 +203,13 @@ TEST(PlannerCapabilities, PlannersNeedingTheFullTpbvpRefuseWithoutIt) {
 // steering, none for an invalid problem or config.
 TEST(PlannerCapabilities, ApplicablePlannersAreThoseCheckApplicableAccepts) {
   auto p = LoadPlanningSetup("data/scenarios/di_forest.json", {}).value();
-  EXPECT_EQ(ApplicablePlanners(p->problem()), PlannerNames());
+  EXPECT_EQ(CorePlanners().Applicable(p->problem()), CorePlanners().Names());
   InexactPffOnly inexact(&p->steering());
   PlanningProblem problem = p->problem();
   problem.steering = &inexact;
-  const std::vector<std::string> applicable = ApplicablePlanners(problem);
-  for (const std::string& name : PlannerNames()) {
-    const bool ok = MakePlanner(name, {}).value()->CheckApplicable(problem).ok();
+  const std::vector<std::string> applicable = CorePlanners().Applicable(problem);
+  for (const std::string& name : CorePlanners().Names()) {
+    const bool ok = CorePlanners().Make(name, {}).value()->CheckApplicable(problem).ok();
     EXPECT_EQ(ok, std::count(applicable.begin(), applicable.end(), name) == 1) << name;
   }
   EXPECT_EQ(std::count(applicable.begin(), applicable.end(), "fmt_pff"), 1);
@@ -217,10 +217,10 @@ TEST(PlannerCapabilities, ApplicablePlannersAreThoseCheckApplicableAccepts) {
   EXPECT_EQ(std::count(applicable.begin(), applicable.end(), "kino_rrt_star"), 0);
   problem.start[0] = 4;  // inside the disc at (4, 4): nothing applies
   problem.start[1] = 4;
-  EXPECT_TRUE(ApplicablePlanners(problem).empty());
+  EXPECT_TRUE(CorePlanners().Applicable(problem).empty());
   PlannerConfig bad;
   bad.samples = 0;
-  EXPECT_TRUE(ApplicablePlanners(p->problem(), bad).empty());
+  EXPECT_TRUE(CorePlanners().Applicable(p->problem(), bad).empty());
 }
 
 TEST(PlannerCapabilities, BadInputIsInvalidInputNotACrash) {

@@ -245,7 +245,7 @@ PYBIND11_MODULE(kinoplan, m) {
       },
       py::arg("path"), "Reads and validates a scenario file (ValueError with the reason).");
 
-  m.def("planner_names", &PlannerNames, "The planners by name.");
+  m.def("planner_names", [] { return ToolPlanners().Names(); }, "The planners by name.");
 
   py::class_<PlanResult>(m, "PlanResult")
       .def_property_readonly("solved", [](const PlanResult& r) { return r.raw().solved(); })

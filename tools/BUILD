@@ -238,6 +238,7 @@ cc_library(
         "//planning:fmt_pff",
         "//planning:planner",
         "//planning:planner_registry",
+        "//planning/ompl:ompl_planners",
         "//planning:refine",
         "//planning:setup",
         "//planning:solution_check",

@@ -187,7 +187,7 @@ std::vector<double> LogGrid(double first, double last, int k) {
 int CompareMain(int argc, char** argv) {
   ToolSpec spec;
   spec.usage = absl::StrCat("compare --scenario=FILE --planners=",
-                            absl::StrJoin(PlannerNames(), ","),
+                            absl::StrJoin(ToolPlanners().Names(), ","),
                             " --seeds=K --out=DIR [--time_limit=S] [--refine]");
   spec.required = {"scenario", "out"};
   InitTool(argc, argv, spec);
@@ -224,7 +224,7 @@ int CompareMain(int argc, char** argv) {
   if (absl::GetFlag(FLAGS_planners).empty()) {
     PlannerConfig config;
     config.radius = absl::GetFlag(FLAGS_radius);
-    planners = ApplicablePlanners(problem, config);
+    planners = CorePlanners().Applicable(problem, config);
     if (planners.empty()) return Bad("no planner applies to this scenario");
   } else {
     absl::StatusOr<std::vector<std::string>> listed =
@@ -245,7 +245,7 @@ int CompareMain(int argc, char** argv) {
     if (absl::Status s = (*planner)->CheckApplicable(problem); !s.ok()) {
       return Bad(absl::StrCat("--planners: ", p, " does not apply to ", scenario_path, ": ",
                               s.message(), " (applicable: ",
-                              absl::StrJoin(ApplicablePlanners(problem), ", "), ")"));
+                              absl::StrJoin(ToolPlanners().Applicable(problem), ", "), ")"));
     }
   }
 
@@ -257,11 +257,12 @@ int CompareMain(int argc, char** argv) {
                           std::isfinite(cost) ? absl::StrFormat("%.9g", cost) : "");
   };
   for (const std::string& planner : planners) {
-    const bool anytime = FindPlanner(planner)->anytime;
+    const PlannerEntry& entry = *ToolPlanners().Find(planner);
+    const bool anytime = entry.anytime;
     Series plain{planner, anytime, {}}, refined{planner + "+refine", false, {}};
     for (int seed = 1; seed <= seeds; ++seed) {
       std::vector<int> counts = sample_counts;
-      if (anytime) counts = {planner == "kino_rrt_star" ? rrt_iterations : sample_counts.front()};
+      if (anytime) counts = {entry.samples_are_iterations ? rrt_iterations : sample_counts.front()};
       for (int n : counts) {
         PlanRequest req;
         req.planner = planner;

@@ -8,16 +8,23 @@
 #include "planning/planner.h"
 #include "planning/solution_check.h"
 #include "learning/car_model.h"
+#include "planning/ompl/ompl_planners.h"
 
 namespace kinoplan {
 
+const PlannerRegistry& ToolPlanners() {
+  static const PlannerRegistry* const planners =
+      new PlannerRegistry(CorePlanners().With(OmplPlannerEntries()));
+  return *planners;
+}
+
 absl::Status PlanRequest::Validate() const {
-  if (absl::Status s = CheckPlannerName(planner); !s.ok()) {
+  if (absl::Status s = ToolPlanners().CheckName(planner); !s.ok()) {
     // The binary //tools:fmt_star runs the planner "fmt": a hint for the
     // binary's name (and any NAME_star whose NAME is a planner).
     const std::string stem =
         absl::EndsWith(planner, "_star") ? planner.substr(0, planner.size() - 5) : "";
-    if (!stem.empty() && CheckPlannerName(stem).ok()) {
+    if (!stem.empty() && ToolPlanners().CheckName(stem).ok()) {
       return absl::InvalidArgumentError(
           absl::StrCat("--planner: unknown planner '", planner, "'; did you mean --planner=",
                        stem, "? (the binary //tools:", planner, " runs the planner ", stem, ")"));
@@ -62,7 +69,7 @@ Termination PlanRequest::MakeTermination() const {
 
 absl::StatusOr<std::unique_ptr<Planner>> MakePlanner(const PlanRequest& r) {
   if (absl::Status s = r.Validate(); !s.ok()) return s;
-  return MakePlanner(r.planner, r.config);
+  return ToolPlanners().Make(r.planner, r.config);
 }
 
 absl::StatusOr<std::unique_ptr<PlanningSetup>> MakeToolSetup(const Scenario& scenario,

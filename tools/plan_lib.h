@@ -36,10 +36,15 @@
 
 namespace kinoplan {
 
+// The planners the tools offer: kinoplan's (CorePlanners()) followed by the
+// OMPL bridge's (planning/ompl/ompl_planners.h: ompl_sst, ompl_rrt,
+// ompl_kpiece), composed here, the one place that does.
+const PlannerRegistry& ToolPlanners();
+
 // The planning flags of the tools: a planner name of the registry
 // (planning/planner_registry.h), its config and the time limit.
 struct PlanRequest {
-  std::string planner = "fmt_pff";  // PlannerNames()
+  std::string planner = "fmt_pff";  // ToolPlanners().Names()
   PlannerConfig config;             // samples, seed, radius, ... (the flags)
   double time_limit_s = std::numeric_limits<double>::infinity();
 

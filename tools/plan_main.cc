@@ -23,7 +23,7 @@
 #include "tools/svg.h"
 
 ABSL_FLAG(std::string, scenario, "", "scenario file (kinoplan.scenario/1)");
-ABSL_FLAG(std::string, planner, "", absl::StrJoin(kinoplan::PlannerNames(), " | "));
+ABSL_FLAG(std::string, planner, "", absl::StrJoin(kinoplan::ToolPlanners().Names(), " | "));
 ABSL_FLAG(int, samples, 1000, "FMT*: number of samples; Kino-RRT*: iterations");
 ABSL_FLAG(uint64_t, seed, 1, "seed of the planner's random generator");
 ABSL_FLAG(double, radius, 0.0, "connection radius; 0 = the FMT* rule (planning/connection_radius.h)");
@@ -52,7 +52,7 @@ int PlanMain(int argc, char** argv, const std::string& fixed_planner) {
   ToolSpec spec;
   spec.usage = fixed_planner.empty()
                    ? absl::StrCat("plan --scenario=FILE --planner=",
-                                  absl::StrJoin(PlannerNames(), "|"),
+                                  absl::StrJoin(ToolPlanners().Names(), "|"),
                                   " --out=DIR [--samples=N] [--seed=S] [--radius=R] "
                                   "[--time_limit=S] [--model_dir=DIR] [--refine=false]")
                    : absl::StrCat("runs the planner ", fixed_planner,
@@ -72,7 +72,7 @@ int PlanMain(int argc, char** argv, const std::string& fixed_planner) {
     req.planner = fixed_planner;
   }
   if (req.planner.empty()) {
-    return Bad(absl::StrCat("--planner is required (", PlannerNameList(), ")"));
+    return Bad(absl::StrCat("--planner is required (", ToolPlanners().NameList(), ")"));
   }
   req.config.samples = absl::GetFlag(FLAGS_samples);
   req.config.seed = absl::GetFlag(FLAGS_seed);

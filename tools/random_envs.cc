@@ -72,7 +72,7 @@ ABSL_FLAG(std::string, system, kDefaults.system, "kinematic_car | double_integra
 ABSL_FLAG(int, count, 50, "number of environments (indices 0 .. count-1)");
 ABSL_FLAG(uint64_t, seed, 1,
           "seed of the environments; environment i is planned with seed * 100000 + i");
-ABSL_FLAG(std::string, planner, "fmt_pff", absl::StrJoin(kinoplan::PlannerNames(), " | "));
+ABSL_FLAG(std::string, planner, "fmt_pff", absl::StrJoin(kinoplan::ToolPlanners().Names(), " | "));
 ABSL_FLAG(int, samples, 1000, "FMT*: number of samples; Kino-RRT*: iterations");
 ABSL_FLAG(double, time_limit, std::numeric_limits<double>::infinity(),
           "wall-clock budget per environment, seconds");
