@@ -31,3 +31,24 @@ cc_library(
         "//planning:planner_registry",
     ],
 )
+
+cc_test(
+    name = "ompl_planner_test",
+    size = "medium",
+    srcs = ["ompl_planner_test.cc"],
+    data = [
+        "//data:scenarios",
+        "//models:car",
+    ],
+    shard_count = 2,
+    deps = [
+        ":ompl_planner",
+        ":ompl_planners",
+        "//learning:car_model",
+        "//planning:planner_registry",
+        "//planning:planner_testing",
+        "//planning:setup",
+        "//planning:solution_check",
+        "//third_party:gtest_main",
+    ],
+)

@@ -383,6 +383,7 @@ bool IsAngle(const System& system, int i) {
 void OmplPlanner::DoSolve(const PlanningProblem& problem, const Termination& termination,
                           const internal::Deadline& deadline, PlannerResult* result) {
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  last_ompl_cost_ = std::numeric_limits<double>::quiet_NaN();
   const System& system = *problem.system;
   Run run;
   run.problem = &problem;
@@ -500,6 +501,7 @@ void OmplPlanner::DoSolve(const PlanningProblem& problem, const Termination& ter
   // The best exact solution, re-simulated from the start: one edge per control.
   oc::PathControl& path = *pdef->getSolutionPath()->as<oc::PathControl>();
   const double ompl_cost = Values(path.getStates().back())[run.n];
+  last_ompl_cost_ = ompl_cost;
   StateVector x = problem.start;
   int node = 0;
   for (size_t i = 0; i < path.getControlCount(); ++i) {

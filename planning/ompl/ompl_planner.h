@@ -83,13 +83,18 @@
 // machine's speed. OMPL's message output is process-wide; the bridge
 // lowers it to warnings and errors (ompl::msg::setLogLevel) on each Solve().
 //
-// Deviation from OMPL's defaults (both labelled here): propagation step
-// 0.1 s, 1-10 steps per control; SST selection radius 1.0 and pruning
-// radius 0.5 (OMPL: 0.2 / 0.1, sized for unit workspaces; ours is 20 m).
+// Deviation from OMPL's defaults: propagation step 0.1 s, 1-10 steps per
+// control (OMPL: no default step); SST selection radius 2.0 and pruning
+// radius 1.0 (OMPL: 0.2 / 0.1, sized for unit workspaces; ours is 20 m).
+// Measured on di_forest, seed 1, 5 s (one core, load ~7): selection /
+// pruning 0.2 / 0.1 -> cost 81.8, 0.5 / 0.25 -> 85.8, 1.5 / 0.75 -> 39.8,
+// 2 / 1 -> 23.1-29.0, 4 / 2 -> 19.9 (but no solution on car_forest and
+// car_walls in 5 s, where 2 / 1 gives 83.1 and 99.2).
 #ifndef KINOPLAN_PLANNING_OMPL_OMPL_PLANNER_H_
 #define KINOPLAN_PLANNING_OMPL_OMPL_PLANNER_H_
 
 #include <cstdint>
+#include <limits>
 #include <string>
 
 #include "absl/status/status.h"
@@ -111,8 +116,8 @@ struct OmplPlannerOptions {
   // Bound of a control component the system leaves unbounded; > 0.
   double default_control_bound = 2.0;
   double goal_bias = 0.05;          // in [0, 1]
-  double sst_selection_radius = 1.0;  // > 0
-  double sst_pruning_radius = 0.5;    // > 0
+  double sst_selection_radius = 2.0;  // > 0
+  double sst_pruning_radius = 1.0;    // > 0
   // Time step of the densified collision polyline (planning/edge_checker.h); >= 0.
   double collision_resolution_s = 0.01;
 
@@ -129,6 +134,10 @@ class OmplPlanner final : public Planner {
 
   std::string name() const override { return OmplPlannerName(options_.algorithm); }
   const OmplPlannerOptions& options() const { return options_; }
+  // The cost OMPL itself accumulated (the cost component of its last
+  // state) for the last Solve()'s solution; NaN when it found none. The
+  // returned PlannerResult::cost is our re-integration (tests compare them).
+  double last_ompl_cost() const { return last_ompl_cost_; }
 
  private:
   absl::Status ValidateFor(const PlanningProblem& problem) const override;
@@ -136,6 +145,7 @@ class OmplPlanner final : public Planner {
                const internal::Deadline& deadline, PlannerResult* result) override;
 
   OmplPlannerOptions options_;
+  double last_ompl_cost_ = std::numeric_limits<double>::quiet_NaN();
 };
 
 }  // namespace kinoplan
