@@ -66,7 +66,7 @@ const PlannerRegistry& CorePlanners() {
       {"fmt_pff",
        "kinoplan's FMT*PFF: Algorithm 1 + radius floor 3 m + exact TPBVP rewire of the tree "
        "(exact steering) + doubling batches under a time limit; anytime",
-       true, &MakeFmtPff},
+       true, &MakeFmtPff, /*samples_are_iterations=*/false, /*refines_itself=*/true},
       {"fmt_pff_paper",
        "FMT*PFF exactly as the paper's Algorithm 1: samples positions, connects with the PFF "
        "steering",

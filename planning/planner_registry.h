@@ -95,6 +95,9 @@ struct PlannerEntry {
   // PlannerConfig::samples is an iteration budget (Kino-RRT*, OMPL's
   // planners), not a sample count (the FMT* family).
   bool samples_are_iterations = false;
+  // Honours PlannerConfig::refine_checker: refines each new best solution
+  // itself, inside Solve() (fmt_pff).
+  bool refines_itself = false;
 };
 
 class PlannerRegistry {

@@ -302,6 +302,7 @@ kinoplan_tool(
     deps = [
         ":flag_values",
         ":cli",
+        ":ompl_log",
         ":plan_lib",
         ":svg",
         "//base:atomic_file",
@@ -311,6 +312,38 @@ kinoplan_tool(
         "//planning:solution_check",
         "//third_party:absl_flags",
         "//third_party:absl_strings",
+        "//third_party:absl_time",
+    ],
+)
+
+# compare --ompl_log: the OMPL benchmark log format (ompl::tools::Benchmark).
+cc_library(
+    name = "ompl_log",
+    srcs = ["ompl_log.cc"],
+    hdrs = ["ompl_log.h"],
+    deps = [
+        "//base:check",
+        "//third_party:absl_strings",
+    ],
+)
+
+cc_test(
+    name = "ompl_log_test",
+    size = "small",
+    srcs = ["ompl_log_test.cc"],
+    args = [
+        "$(rootpath :compare)",
+        "$(rootpath //data:scenarios/di_forest.json)",
+    ],
+    data = [
+        ":compare",
+        "//data:scenarios/di_forest.json",
+    ],
+    deps = [
+        ":ompl_log",
+        "//third_party:absl_status",
+        "//third_party:absl_strings",
+        "//third_party:gtest",
     ],
 )
 

@@ -4,22 +4,33 @@
 //           [--samples_list=250,500,1000,2000,4000] [--time_limit=2] [--rrt_iterations=N]
 //           [--refine]
 //
-// --planners: names of planning/planner_registry.h (default: the ones that
-// apply to the scenario, ApplicablePlanners: a car scenario runs only the
-// PFF planners). Sweeps planning effort:
+// --planners: names of the tools' registry (tools/plan_lib.h ToolPlanners():
+// kinoplan's planners and OMPL's ompl_sst, ompl_rrt, ompl_kpiece; default:
+// kinoplan's planners that apply to the scenario, CorePlanners().Applicable:
+// a car scenario runs only the PFF planners). Sweeps planning effort:
 //  - a planner that is not anytime (fmt_pff_paper, fmt) runs once per seed
 //    and sample count of --samples_list: one point per count;
-//  - an anytime one (fmt_pff, kino_rrt_star) runs once per seed with the
-//    wall-clock budget --time_limit (the same for every anytime planner;
-//    0 = none) and contributes its anytime log: a curve. Its samples:
-//    Kino-RRT*'s iterations = --rrt_iterations (default: 4000 without a
-//    time limit, kMaxPlannerSamples = 160,000, the memory budget, with one);
-//    fmt_pff's first batch = the smallest of --samples_list (batches double
-//    from there).
-//  - --refine: every solution is also refined with planning/refine.h's
-//    RefinePlan, a series "<planner>+refine" (time = the planner's + the
-//    refinement's; an anytime planner's final solution gives one point per
-//    seed).
+//  - an anytime one (fmt_pff, kino_rrt_star, ompl_*) runs once per seed with
+//    the wall-clock budget --time_limit (the same for every anytime planner;
+//    0 = none) and contributes its anytime log: a curve. Its samples: for a
+//    planner whose samples are iterations (Kino-RRT*, OMPL's) --rrt_iterations
+//    (default: 4000 without a time limit, kMaxPlannerSamples = 160,000, the
+//    memory budget, with one; OMPL's planners use it only without a time
+//    limit); fmt_pff's first batch = the smallest of --samples_list (batches
+//    double from there).
+//  - --refine: kinoplan's solutions are also refined (planning/refine.h), a
+//    series "<planner>+refine": a planner that refines each improvement
+//    itself (fmt_pff, PlannerEntry::refines_itself) runs a second time per
+//    seed with that on, and its anytime log (every improvement refined inside
+//    the budget) is the series; the others' solutions are refined after the
+//    run with RefinePlan (time = the planner's + the refinement's; an anytime
+//    planner's final solution gives one point per seed). OMPL's solutions
+//    are baselines and are not refined.
+//  - --ompl_log=FILE: the same runs in OMPL's benchmark log format
+//    (tools/ompl_log.h; ompl_benchmark_statistics.py reads it): one
+//    experiment (the scenario), one log planner per series (fixed-n series:
+//    one per sample count, "<planner>_n<N>"), one run per seed, with a
+//    progress table for the anytime ones.
 // Writes DIR/compare.csv (planner, seed, samples, time_s, cost; cost empty
 // when unsolved; for an anytime planner `samples` is the iteration of the
 // improvement: Kino-RRT*'s iteration, fmt_pff's FMT expansions), DIR/
@@ -41,6 +52,8 @@
 // other / reference (> 1: the reference is cheaper); "—" where there is no
 // median solution. The claim line counts only rows where both exist.
 // Exit codes: 0 done, 2 bad input, 1 a solution failed the check.
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -48,6 +61,7 @@
 #include <iostream>
 #include <limits>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -57,6 +71,8 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
+#include "absl/time/clock.h"
+#include "absl/time/time.h"
 #include "base/atomic_file.h"
 #include "collision/scenario.h"
 #include "planning/planner_registry.h"
@@ -64,6 +80,7 @@
 #include "planning/solution_check.h"
 #include "tools/cli.h"
 #include "tools/flag_values.h"
+#include "tools/ompl_log.h"
 #include "tools/plan_lib.h"
 #include "tools/svg.h"
 
@@ -80,6 +97,8 @@ ABSL_FLAG(bool, refine, false, "also refine every solution (series <planner>+ref
 ABSL_FLAG(double, radius, 0.0, "connection radius for all planners (0 = the default rule)");
 ABSL_FLAG(std::string, model_dir, "", "learned steering models (systems that need them)");
 ABSL_FLAG(std::string, out, "", "output directory");
+ABSL_FLAG(std::string, ompl_log, "",
+          "also write the runs as an OMPL benchmark log (ompl_benchmark_statistics.py) to FILE");
 
 namespace kinoplan {
 namespace {
@@ -193,6 +212,8 @@ int CompareMain(int argc, char** argv) {
   InitTool(argc, argv, spec);
   const std::string scenario_path = ResolveUserPath(absl::GetFlag(FLAGS_scenario));
   const std::string out = ResolveUserPath(absl::GetFlag(FLAGS_out));
+  const std::string ompl_log = ResolveUserPath(absl::GetFlag(FLAGS_ompl_log));
+  const absl::Time start_time = absl::Now();
   if (scenario_path.empty()) return Bad("--scenario is required");
   if (out.empty()) return Bad("--out is required");
   const int seeds = absl::GetFlag(FLAGS_seeds);
@@ -256,10 +277,81 @@ int CompareMain(int argc, char** argv) {
     absl::StrAppendFormat(&csv, "%s,%d,%d,%.6f,%s\n", name, seed, n, t,
                           std::isfinite(cost) ? absl::StrFormat("%.9g", cost) : "");
   };
+  // The OMPL benchmark log (--ompl_log): one log planner per series and
+  // sample count, in the order they appear.
+  std::vector<OmplLogPlanner> log_planners;
+  const auto log_planner = [&log_planners, time_limit](const std::string& name, int64_t n,
+                                                       bool progress) -> OmplLogPlanner& {
+    for (OmplLogPlanner& p : log_planners) {
+      if (p.name == OmplLogName(name)) return p;
+    }
+    OmplLogPlanner& p = log_planners.emplace_back();
+    p.name = OmplLogName(name);
+    p.anytime = progress;
+    p.common = {{"samples", absl::StrCat(n)},
+                {"time_limit", progress && time_limit > 0 ? absl::StrFormat("%g", time_limit)
+                                                          : std::string("none")}};
+    return p;
+  };
+  const auto log_run = [](const PlannerResult& r, double time_s, double cost) {
+    OmplLogRun run;
+    run.time_s = time_s;
+    run.solved = r.solved();
+    run.status = r.solved() ? kOmplStatusExactSolution
+                            : r.status == PlannerStatus::kTimedOut ? kOmplStatusTimeout
+                                                                   : kOmplStatusAbort;
+    run.best_cost = r.solved() ? cost : kInf;
+    run.correct = r.solved();  // every solution here passed CheckSolution (else exit 1)
+    run.iterations = r.stats.samples;
+    return run;
+  };
+  // An anytime log as progress samples, closed by one at the run's end.
+  const auto progress = [](const std::vector<AnytimeEntry>& log, const PlannerResult& r,
+                           double final_cost) {
+    std::vector<OmplLogProgress> g;
+    for (const AnytimeEntry& e : log) g.push_back({e.time_s, e.iteration, e.cost});
+    g.push_back({std::max(r.stats.total_s, g.empty() ? 0.0 : g.back().time_s),
+                 g.empty() ? r.stats.samples : g.back().iterations,
+                 r.solved() ? final_cost : kInf});
+    return g;
+  };
+  // Solve, then the independent check of what came back (and of a
+  // refinement the planner made itself); nullopt after a message: exit 1.
+  const auto solve_checked = [&](const PlanRequest& req, int n,
+                                 int* exit_code) -> std::optional<PlannerResult> {
+    absl::StatusOr<std::unique_ptr<Planner>> p = MakePlanner(req);
+    if (!p.ok()) {
+      *exit_code = Bad(std::string(p.status().message()));
+      return std::nullopt;
+    }
+    PlannerResult r = (*p)->Solve(problem, req.MakeTermination());
+    if (r.status == PlannerStatus::kInvalidInput) {
+      *exit_code = Bad(r.message);
+      return std::nullopt;
+    }
+    absl::Status check = absl::OkStatus();
+    if (r.solved()) check = CheckSolution(problem, (*setup)->exact_checker(), r.solution, r.cost);
+    if (check.ok() && r.refinement && r.refinement->applied) {
+      check = CheckSolution(problem, (*setup)->exact_checker(), r.refinement->trajectory,
+                            r.refinement->cost_after);
+    }
+    if (!check.ok()) {
+      std::cerr << "BUG: " << req.planner << " seed " << req.config.seed << " n " << n << ": "
+                << check.message() << "\n";
+      *exit_code = 1;
+      return std::nullopt;
+    }
+    return r;
+  };
   for (const std::string& planner : planners) {
     const PlannerEntry& entry = *ToolPlanners().Find(planner);
     const bool anytime = entry.anytime;
-    Series plain{planner, anytime, {}}, refined{planner + "+refine", false, {}};
+    // OMPL's planners are baselines: their solutions are not refined.
+    const bool refine_this = refine && CorePlanners().Find(planner) != nullptr;
+    // A planner that refines each improvement itself (fmt_pff) gives an
+    // anytime refined series from a second run; the others one point per run.
+    const bool refined_anytime = anytime && entry.refines_itself;
+    Series plain{planner, anytime, {}}, refined{planner + "+refine", refined_anytime, {}};
     for (int seed = 1; seed <= seeds; ++seed) {
       std::vector<int> counts = sample_counts;
       if (anytime) counts = {entry.samples_are_iterations ? rrt_iterations : sample_counts.front()};
@@ -270,32 +362,45 @@ int CompareMain(int argc, char** argv) {
         req.config.seed = seed;
         req.config.radius = absl::GetFlag(FLAGS_radius);
         if (anytime && time_limit > 0) req.time_limit_s = time_limit;
-        absl::StatusOr<std::unique_ptr<Planner>> p = MakePlanner(req);
-        if (!p.ok()) return Bad(std::string(p.status().message()));
-        const PlannerResult r = (*p)->Solve(problem, req.MakeTermination());
-        if (r.status == PlannerStatus::kInvalidInput) return Bad(r.message);
-        if (r.solved()) {
-          const absl::Status check =
-              CheckSolution(problem, (*setup)->exact_checker(), r.solution, r.cost);
-          if (!check.ok()) {
-            std::cerr << "BUG: " << planner << " seed " << seed << " n " << n << ": "
-                      << check.message() << "\n";
-            return 1;
-          }
-        }
+        int exit_code = 0;
+        const std::optional<PlannerResult> solved = solve_checked(req, n, &exit_code);
+        if (!solved) return exit_code;
+        const PlannerResult& r = *solved;
+        const std::string log_name = anytime ? planner : absl::StrCat(planner, "_n", n);
+        OmplLogRun run = log_run(r, r.stats.total_s, r.cost);
         if (anytime) {
           for (const AnytimeEntry& e : r.anytime) {
             plain.runs.push_back({seed, static_cast<int>(e.iteration), e.time_s, e.cost});
             add_csv(planner, seed, e.iteration, e.time_s, e.cost);
           }
           if (r.anytime.empty()) add_csv(planner, seed, n, r.stats.total_s, kInf);
+          run.progress = progress(r.anytime, r, r.cost);
         } else {
           plain.runs.push_back({seed, n, r.stats.total_s, r.solved() ? r.cost : kInf});
           add_csv(planner, seed, n, r.stats.total_s, r.solved() ? r.cost : kInf);
         }
+        log_planner(log_name, n, anytime).runs.push_back(std::move(run));
         std::fprintf(stderr, "%s seed %d n %d: %s cost %.5g in %.4f s\n", planner.c_str(), seed,
                      n, PlannerStatusName(r.status), r.cost, r.stats.total_s);
-        if (refine) {
+        if (refine_this && refined_anytime) {
+          PlanRequest again = req;
+          again.config.refine_checker = &(*setup)->exact_checker();
+          const std::optional<PlannerResult> rr = solve_checked(again, n, &exit_code);
+          if (!rr) return exit_code;
+          const double cost = rr->refinement && rr->refinement->applied
+                                  ? std::min(rr->cost, rr->refinement->cost_after)
+                                  : rr->cost;
+          for (const AnytimeEntry& e : rr->anytime) {
+            refined.runs.push_back({seed, static_cast<int>(e.iteration), e.time_s, e.cost});
+            add_csv(refined.name, seed, e.iteration, e.time_s, e.cost);
+          }
+          if (rr->anytime.empty()) add_csv(refined.name, seed, n, rr->stats.total_s, kInf);
+          OmplLogRun rrun = log_run(*rr, rr->stats.total_s, cost);
+          rrun.progress = progress(rr->anytime, *rr, cost);
+          log_planner(refined.name, n, true).runs.push_back(std::move(rrun));
+          std::fprintf(stderr, "  +refine (in the planner): %s cost %.5g in %.4f s\n",
+                       PlannerStatusName(rr->status), cost, rr->stats.total_s);
+        } else if (refine_this) {
           double cost = kInf, t = r.stats.total_s;
           if (r.solved()) {
             const int edges = static_cast<int>(r.tree.PathNodes(r.goal_node).size()) - 1;
@@ -314,11 +419,13 @@ int CompareMain(int argc, char** argv) {
           }
           refined.runs.push_back({seed, n, t, cost});
           add_csv(refined.name, seed, n, t, cost);
+          log_planner(anytime ? refined.name : absl::StrCat(refined.name, "_n", n), n, false)
+              .runs.push_back(log_run(r, t, cost));
         }
       }
     }
     series.push_back(std::move(plain));
-    if (refine) series.push_back(std::move(refined));
+    if (refine_this) series.push_back(std::move(refined));
   }
 
   // Curves.
@@ -435,13 +542,34 @@ int CompareMain(int argc, char** argv) {
   if (ec) return Bad(absl::StrCat("--out: cannot create ", out, ": ", ec.message()));
   const std::string title = absl::StrFormat("%s: cost vs planning time, %d seeds",
                                             scenario->name, seeds);
-  if (absl::Status s = WriteFilesAtomically({{out + "/compare.csv", csv},
-                                             {out + "/ratios.csv", ratios},
-                                             {out + "/compare.svg", CompareSvg(title, curves)}});
-      !s.ok()) {
-    return Bad(std::string(s.message()));
+  std::vector<std::pair<std::string, std::string>> files = {
+      {out + "/compare.csv", csv},
+      {out + "/ratios.csv", ratios},
+      {out + "/compare.svg", CompareSvg(title, curves)}};
+  if (!ompl_log.empty()) {
+    OmplLogExperiment e;
+    e.version = kKinoplanVersion;
+    e.name = OmplLogName(scenario->name);
+    char host[256] = {};
+    if (gethostname(host, sizeof(host) - 1) == 0) e.host = OmplLogName(host);
+    e.date = absl::FormatTime("%Y-%m-%d %H:%M:%S UTC", start_time, absl::UTCTimeZone());
+    e.setup = absl::StrCat("kinoplan compare\nscenario ", scenario_path, "\nplanners ",
+                           absl::StrJoin(planners, ","), "\nseeds 1..", seeds,
+                           "\nsamples_list ", absl::StrJoin(sample_counts, ","),
+                           "\ntime limit of the anytime planners (wall clock) ",
+                           time_limit > 0 ? absl::StrFormat("%g s", time_limit) : "none",
+                           "\nrefine ", refine ? "yes" : "no", "\n");
+    e.seed = 1;
+    e.time_limit_s = time_limit;
+    e.memory_limit_mb = static_cast<double>(kPlannerMemoryBudgetBytes >> 20);
+    e.runs_per_planner = seeds;
+    e.total_time_s = absl::ToDoubleSeconds(absl::Now() - start_time);
+    e.planners = std::move(log_planners);
+    files.push_back({ompl_log, OmplBenchmarkLog(e)});
   }
-  std::fprintf(stderr, "wrote %s/compare.csv, compare.svg, ratios.csv\n", out.c_str());
+  if (absl::Status s = WriteFilesAtomically(files); !s.ok()) return Bad(std::string(s.message()));
+  std::fprintf(stderr, "wrote %s/compare.csv, compare.svg, ratios.csv%s\n", out.c_str(),
+               ompl_log.empty() ? "" : absl::StrCat(", ", ompl_log).c_str());
   return 0;
 }
 
