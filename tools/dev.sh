@@ -31,6 +31,7 @@ PACKAGES=(
   libgmock-dev
   libbenchmark-dev
   coinor-libipopt-dev    # Ipopt 3.11.9 with MUMPS
+  libompl-dev            # OMPL 1.5.2: the baselines of //planning/ompl (pulls libboost-dev, libode-dev)
   nlohmann-json3-dev
   python3-dev            # the Python module (//python:kinoplan.so) ...
   pybind11-dev
