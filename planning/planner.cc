@@ -1,5 +1,7 @@
 #include "planning/planner.h"
 
+#include <time.h>
+
 #include <cmath>
 #include <utility>
 
@@ -21,6 +23,16 @@ const char* PlannerStatusName(PlannerStatus status) {
   }
   return "unknown";
 }
+
+namespace internal {
+
+double ThreadCpuSeconds() {
+  timespec ts;
+  KINOPLAN_CHECK(clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts) == 0);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+}  // namespace internal
 
 absl::Status Termination::Validate() const {
   if (!(time_limit_s > 0)) {
@@ -55,7 +67,7 @@ class ScopedStopRequest {
 }  // namespace
 
 PlannerResult Planner::Solve(const PlanningProblem& problem, const Termination& termination) {
-  const internal::Deadline deadline(termination.time_limit_s);
+  const internal::Deadline deadline(termination.time_limit_s, termination.clock);
   PlannerResult result;
   absl::Status s = problem.Validate();
   if (s.ok()) s = termination.Validate();

@@ -49,11 +49,22 @@ enum class PlannerStatus { kSolved, kNoSolution, kTimedOut, kInvalidInput };
 // "solved", "no_solution", "timed_out", "invalid_input".
 const char* PlannerStatusName(PlannerStatus status);
 
+// The clock of a time budget.
+enum class BudgetClock {
+  kWall,       // std::chrono::steady_clock (the default)
+  kThreadCpu,  // CPU time of the thread that calls Solve() (CLOCK_THREAD_CPUTIME_ID)
+};
+
 // When to stop, besides the planner's own sample / iteration budget.
 struct Termination {
-  // Wall-clock budget in seconds (+inf: none). FMT* variants that run out of
+  // Budget in seconds on `clock` (+inf: none). FMT* variants that run out of
   // time return kTimedOut; Kino-RRT* returns its best solution so far.
   double time_limit_s = std::numeric_limits<double>::infinity();
+  // kThreadCpu: the budget, the anytime log's times and stats.total_s are
+  // CPU seconds of the solving thread, so that budgets mean the same on a
+  // loaded, shared machine (compare --cpu_time); the per-phase timings of
+  // PlannerStats and RefinedPlan::time_s stay wall clock.
+  BudgetClock clock = BudgetClock::kWall;
 
   absl::Status Validate() const;
 };
@@ -127,16 +138,26 @@ class Stopwatch {
   std::chrono::steady_clock::time_point start_;
 };
 
-// A time limit on a stopwatch started at construction.
+// CPU seconds of the calling thread.
+double ThreadCpuSeconds();
+
+// A time limit on a stopwatch started at construction, on `clock`.
 class Deadline {
  public:
-  explicit Deadline(double limit_s) : limit_s_(limit_s) {}
-  bool Expired() const { return watch_.Seconds() > limit_s_; }
-  double elapsed_s() const { return watch_.Seconds(); }
+  explicit Deadline(double limit_s, BudgetClock clock = BudgetClock::kWall)
+      : limit_s_(limit_s),
+        clock_(clock),
+        cpu_start_(clock == BudgetClock::kThreadCpu ? ThreadCpuSeconds() : 0.0) {}
+  bool Expired() const { return elapsed_s() > limit_s_; }
+  double elapsed_s() const {
+    return clock_ == BudgetClock::kWall ? watch_.Seconds() : ThreadCpuSeconds() - cpu_start_;
+  }
   double limit_s() const { return limit_s_; }
 
  private:
   double limit_s_;
+  BudgetClock clock_;
+  double cpu_start_;
   Stopwatch watch_;
 };
 

@@ -26,6 +26,9 @@
 //    run with RefinePlan (time = the planner's + the refinement's; an anytime
 //    planner's final solution gives one point per seed). OMPL's solutions
 //    are baselines and are not refined.
+//  - --cpu_time: budgets and every time (curves, csv, log) are CPU seconds
+//    of the planning thread (Termination::clock = kThreadCpu), not wall
+//    clock: comparable on a loaded machine.
 //  - --ompl_log=FILE: the same runs in OMPL's benchmark log format
 //    (tools/ompl_log.h; ompl_benchmark_statistics.py reads it): one
 //    experiment (the scenario), one log planner per series (fixed-n series:
@@ -93,6 +96,8 @@ ABSL_FLAG(int, rrt_iterations, 0,
           "Kino-RRT* iterations per seed (0: 4000 without --time_limit, 160000 with it)");
 ABSL_FLAG(double, time_limit, 2.0,
           "wall-clock budget [s] of every anytime planner per run (0 = none)");
+ABSL_FLAG(bool, cpu_time, false,
+          "budgets and times in CPU seconds of the planning thread instead of wall clock");
 ABSL_FLAG(bool, refine, false, "also refine every solution (series <planner>+refine)");
 ABSL_FLAG(double, radius, 0.0, "connection radius for all planners (0 = the default rule)");
 ABSL_FLAG(std::string, model_dir, "", "learned steering models (systems that need them)");
@@ -362,6 +367,7 @@ int CompareMain(int argc, char** argv) {
         req.config.seed = seed;
         req.config.radius = absl::GetFlag(FLAGS_radius);
         if (anytime && time_limit > 0) req.time_limit_s = time_limit;
+        if (absl::GetFlag(FLAGS_cpu_time)) req.clock = BudgetClock::kThreadCpu;
         int exit_code = 0;
         const std::optional<PlannerResult> solved = solve_checked(req, n, &exit_code);
         if (!solved) return exit_code;
@@ -556,8 +562,10 @@ int CompareMain(int argc, char** argv) {
     e.setup = absl::StrCat("kinoplan compare\nscenario ", scenario_path, "\nplanners ",
                            absl::StrJoin(planners, ","), "\nseeds 1..", seeds,
                            "\nsamples_list ", absl::StrJoin(sample_counts, ","),
-                           "\ntime limit of the anytime planners (wall clock) ",
+                           "\ntime limit of the anytime planners ",
                            time_limit > 0 ? absl::StrFormat("%g s", time_limit) : "none",
+                           absl::GetFlag(FLAGS_cpu_time) ? " (thread CPU time; all times CPU s)"
+                                                         : " (wall clock)",
                            "\nrefine ", refine ? "yes" : "no", "\n");
     e.seed = 1;
     e.time_limit_s = time_limit;

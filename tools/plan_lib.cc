@@ -64,6 +64,7 @@ absl::Status PlanRequest::Validate() const {
 Termination PlanRequest::MakeTermination() const {
   Termination t;
   t.time_limit_s = time_limit_s;
+  t.clock = clock;
   return t;
 }
 

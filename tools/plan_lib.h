@@ -47,6 +47,7 @@ struct PlanRequest {
   std::string planner = "fmt_pff";  // ToolPlanners().Names()
   PlannerConfig config;             // samples, seed, radius, ... (the flags)
   double time_limit_s = std::numeric_limits<double>::infinity();
+  BudgetClock clock = BudgetClock::kWall;  // of time_limit_s (compare --cpu_time)
 
   // InvalidArgument naming the flag (--planner, --samples, ...).
   absl::Status Validate() const;

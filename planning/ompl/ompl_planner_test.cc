@@ -9,9 +9,11 @@
 // the field.
 #include "planning/ompl/ompl_planner.h"
 
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <string>
+#include <thread>
 #include <tuple>
 
 #include "gtest/gtest.h"
@@ -108,6 +110,25 @@ TEST(OmplPlannerTermination, TheTimeLimitEndsTheRun) {
   EXPECT_GT(r.stats.samples, 1);
   EXPECT_GE(r.stats.total_s, 0.2);
   EXPECT_LT(r.stats.total_s, 5.0);  // not a speed claim: the run stopped
+}
+
+// Termination::clock = kThreadCpu: sleeping does not spend the budget, and
+// a CPU budget ends the run once that much CPU time is spent.
+TEST(OmplPlannerTermination, ACpuTimeBudgetCountsThisThreadsCpuTime) {
+  const internal::Deadline d(1.0, BudgetClock::kThreadCpu);
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  EXPECT_LT(d.elapsed_s(), 0.05);
+  const std::unique_ptr<PlanningSetup> s = LoadSetup("di_forest");
+  Termination stop;
+  stop.time_limit_s = 0.2;
+  stop.clock = BudgetClock::kThreadCpu;
+  const double cpu0 = internal::ThreadCpuSeconds();
+  const PlannerResult r = OmplPlanner(Options(OmplAlgorithm::kSst, 1, 1)).Solve(s->problem(), stop);
+  const double cpu = internal::ThreadCpuSeconds() - cpu0;
+  EXPECT_GE(r.stats.total_s, 0.2);
+  EXPECT_GE(cpu, 0.2);
+  EXPECT_LT(cpu, 2.0);  // not a speed claim: the run stopped
+  for (const AnytimeEntry& e : r.anytime) EXPECT_LE(e.time_s, r.stats.total_s);
 }
 
 TEST(OmplPlannerInput, BadOptionsAndAFullGoalStateAreRefusedNamingTheField) {
