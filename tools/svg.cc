@@ -117,7 +117,8 @@ std::string PlanSvg(const Scenario& scenario, const System& system, const Planne
 }
 
 std::string CompareSvg(const std::string& title, const std::vector<CompareCurve>& curves) {
-  static const char* kColors[] = {"#e0201b", "#1f5fbf", "#1a9e3a", "#9b30c0", "#e08a00"};
+  static const char* kColors[] = {"#e0201b", "#1f5fbf", "#1a9e3a", "#9b30c0", "#e08a00",
+                                  "#17a2b8", "#8c564b", "#e377c2", "#555555"};
   double tmin = std::numeric_limits<double>::infinity(), tmax = 0, cmin = tmin, cmax = 0;
   for (const auto& c : curves) {
     for (size_t i = 0; i < c.time_s.size(); ++i) {
@@ -178,7 +179,7 @@ std::string CompareSvg(const std::string& title, const std::vector<CompareCurve>
                         (T + H - B) / 2, (T + H - B) / 2);
   for (size_t ci = 0; ci < curves.size(); ++ci) {
     const CompareCurve& c = curves[ci];
-    const char* color = kColors[ci % 5];
+    const char* color = kColors[ci % (sizeof(kColors) / sizeof(kColors[0]))];
     std::string upper, lower, line;
     std::vector<size_t> ok;
     for (size_t i = 0; i < c.time_s.size(); ++i) {

@@ -14,7 +14,7 @@ import math
 import os
 import sys
 
-TIMES = [0.1, 0.5, 1.0, 5.0, 10.0]
+TIMES = [0.1, 0.5, 1.0, 5.0, 10.0, math.inf]  # inf: at the end (after a refinement)
 SCENARIOS = ["di_forest", "di_walls", "car_forest", "car_walls"]
 ORDER = ["fmt_pff", "fmt_pff+refine", "kino_rrt_star", "kino_rrt_star+refine",
          "ompl_sst", "ompl_rrt", "ompl_kpiece"]
@@ -37,7 +37,7 @@ def cost_at(rows, seed, t):
 
 def main():
     root = sys.argv[1]
-    out = ["| scenario | planner | " + " | ".join("%g s" % t for t in TIMES) + " |",
+    out = ["| scenario | planner | " + " | ".join("%g s" % t if math.isfinite(t) else "end" for t in TIMES) + " |",
            "| --- | --- | " + " | ".join("---" for _ in TIMES) + " |"]
     ratios = []
     for sc in SCENARIOS:
@@ -65,7 +65,6 @@ def main():
         for name in ["fmt_pff", "fmt_pff+refine"]:
             fp = med.get((name, 0.5), math.inf)
             ratios.append((sc, name, fp, sst10, fp / sst10 if math.isfinite(fp) and math.isfinite(sst10) else math.nan))
-        out_seeds = len(seeds)
     print("\n".join(out))
     print()
     print("| scenario | planner | median cost at 0.5 s | ompl_sst median at 10 s | ratio |")
