@@ -1,7 +1,10 @@
 #!/usr/bin/env python3
 """Median cost at fixed times from compare's compare.csv files (docs/results/ompl/run.sh).
 
-usage: table.py DIR   (DIR/<scenario>/compare.csv for each scenario run)
+usage: table.py DIR [OURS_BUDGET]   (DIR/<scenario>/compare.csv for each scenario run)
+
+OURS_BUDGET (run.sh cpu: 1): kinoplan's series ran with that budget only, so
+their cells at later times print "(ran 1 s)" instead of carrying the value on.
 
 A series' cost at time t for one seed is its best cost logged by t (compare's
 rule for anytime series; a series refined after the run has one row per seed
@@ -37,6 +40,7 @@ def cost_at(rows, seed, t):
 
 def main():
     root = sys.argv[1]
+    ours_budget = float(sys.argv[2]) if len(sys.argv) > 2 else math.inf
     out = ["| scenario | planner | " + " | ".join("%g s" % t if math.isfinite(t) else "end" for t in TIMES) + " |",
            "| --- | --- | " + " | ".join("---" for _ in TIMES) + " |"]
     ratios = []
@@ -59,7 +63,10 @@ def main():
             for t in TIMES:
                 m = median([cost_at(series[name], s, t) for s in seeds])
                 med[(name, t)] = m
-                cells.append("%.2f" % m if math.isfinite(m) else "—")
+                if not name.startswith("ompl_") and t > ours_budget and math.isfinite(t):
+                    cells.append("(ran %g s)" % ours_budget)
+                else:
+                    cells.append("%.2f" % m if math.isfinite(m) else "—")
             out.append("| %s | `%s` | %s |" % (sc, name, " | ".join(cells)))
         sst10 = med.get(("ompl_sst", 10.0), math.inf)
         for name in ["fmt_pff", "fmt_pff+refine"]:
