@@ -347,6 +347,21 @@ cc_test(
     ],
 )
 
+# The same log through OMPL's own reader (Debian's ompl-demos).
+sh_test(
+    name = "ompl_log_sqlite_test",
+    size = "small",
+    srcs = ["ompl_log_sqlite_test.sh"],
+    args = [
+        "$(rootpath :compare)",
+        "$(rootpath //data:scenarios/di_forest.json)",
+    ],
+    data = [
+        ":compare",
+        "//data:scenarios/di_forest.json",
+    ],
+)
+
 sh_test(
     name = "plan_test",
     size = "medium",

@@ -32,6 +32,7 @@ PACKAGES=(
   libbenchmark-dev
   coinor-libipopt-dev    # Ipopt 3.11.9 with MUMPS
   libompl-dev            # OMPL 1.5.2: the baselines of //planning/ompl (pulls libboost-dev, libode-dev)
+  ompl-demos             # ... and its ompl_benchmark_statistics (//tools:ompl_log_sqlite_test)
   nlohmann-json3-dev
   python3-dev            # the Python module (//python:kinoplan.so) ...
   pybind11-dev
