@@ -53,25 +53,36 @@ enum class PlannerStatus { kSolved, kNoSolution, kTimedOut, kInvalidInput };
 const char* PlannerStatusName(PlannerStatus status);
 
 // Where a long run stands, for a person watching it (tools print it on
-// stderr: tools/plan_lib.h ProgressPrinter). Phases: "sampling" (drawing
-// collision-free samples), "neighbours" (neighbour lists), "expanding" (the
+// stderr: tools/plan_lib.h FormatProgress). Phases: "sampling" (drawing
+// collision-free samples), "expanding" (the
 // FMT* wavefront: done = samples expanded), "rewiring" (fmt_pff's exact
 // rewire: done = states popped, total unknown), "iterating" (Kino-RRT*).
 struct ProgressUpdate {
   const char* phase = "";
   int64_t done = 0;
   int64_t total = 0;             // <= 0: not known
-  double elapsed_s = 0.0;        // since Solve() started
+  double elapsed_s = 0.0;        // since Solve() started (on Termination::clock)
   double phase_elapsed_s = 0.0;  // since this phase (of this batch) started
   double time_limit_s = std::numeric_limits<double>::infinity();
+};
+
+// The clock of a time budget.
+enum class BudgetClock {
+  kWall,       // std::chrono::steady_clock (the default)
+  kThreadCpu,  // CPU time of the thread that calls Solve() (CLOCK_THREAD_CPUTIME_ID)
 };
 
 // When to stop, besides the planner's own sample / iteration budget, and
 // whom to tell how far it got.
 struct Termination {
-  // Wall-clock budget in seconds (+inf: none). FMT* variants that run out of
+  // Budget in seconds on `clock` (+inf: none). FMT* variants that run out of
   // time return kTimedOut; Kino-RRT* returns its best solution so far.
   double time_limit_s = std::numeric_limits<double>::infinity();
+  // kThreadCpu: the budget, the anytime log's times and stats.total_s are
+  // CPU seconds of the solving thread, so that budgets mean the same on a
+  // loaded, shared machine (compare --cpu_time); the per-phase timings of
+  // PlannerStats and RefinedPlan::time_s stay wall clock.
+  BudgetClock clock = BudgetClock::kWall;
   // Called from the planner's thread at most once per progress_interval_s
   // (the first call after that long), never for a run that ends sooner.
   // Progress is never part of a result: plans are the same with or without.
@@ -150,31 +161,40 @@ class Stopwatch {
   std::chrono::steady_clock::time_point start_;
 };
 
-// A time limit on a stopwatch started at construction: the run's clock,
-// which the planners poll between their steps. It also carries the run's
-// progress report (Termination::progress): Progress(phase, done, total) is
-// a no-op without one, and otherwise reads the clock and reports at most
-// once per interval. Planners call it once per step of their outer loops
-// (one FMT* expansion, one Kino-RRT* iteration), never inside the hot
+// CPU seconds of the calling thread.
+double ThreadCpuSeconds();
+
+// A time limit on a stopwatch started at construction, on `clock`: the
+// run's clock, which the planners poll between their steps. It also carries
+// the run's progress report (Termination::progress): Progress(phase, done,
+// total) is a no-op without one, and otherwise reads the clock and reports
+// at most once per interval. Planners call it once per step of their outer
+// loops (one FMT* expansion, one Kino-RRT* iteration), never inside the hot
 // SegCost loops.
 class Deadline {
  public:
-  explicit Deadline(double limit_s) : limit_s_(limit_s) {}
-  Deadline(double limit_s, std::function<void(const ProgressUpdate&)> progress,
-           double progress_interval_s)
+  explicit Deadline(double limit_s, BudgetClock clock = BudgetClock::kWall)
       : limit_s_(limit_s),
-        progress_(std::move(progress)),
-        interval_s_(progress_interval_s),
-        next_report_s_(progress_interval_s) {}
-  bool Expired() const { return watch_.Seconds() > limit_s_; }
-  double elapsed_s() const { return watch_.Seconds(); }
+        clock_(clock),
+        cpu_start_(clock == BudgetClock::kThreadCpu ? ThreadCpuSeconds() : 0.0) {}
+  Deadline(double limit_s, BudgetClock clock,
+           std::function<void(const ProgressUpdate&)> progress, double progress_interval_s)
+      : Deadline(limit_s, clock) {
+    progress_ = std::move(progress);
+    interval_s_ = progress_interval_s;
+    next_report_s_ = progress_interval_s;
+  }
+  bool Expired() const { return elapsed_s() > limit_s_; }
+  double elapsed_s() const {
+    return clock_ == BudgetClock::kWall ? watch_.Seconds() : ThreadCpuSeconds() - cpu_start_;
+  }
   double limit_s() const { return limit_s_; }
 
   // `phase`: a string literal (ProgressUpdate's phases). A phase starts when
   // it differs from the last call's or `done` went down (a new batch).
   void Progress(const char* phase, int64_t done, int64_t total) const {
     if (!progress_) return;
-    const double now = watch_.Seconds();
+    const double now = elapsed_s();
     if (phase_ == nullptr || std::strcmp(phase, phase_) != 0 || done < last_done_) {
       phase_ = phase;
       phase_start_s_ = now;
@@ -194,6 +214,8 @@ class Deadline {
 
  private:
   double limit_s_;
+  BudgetClock clock_;
+  double cpu_start_;
   Stopwatch watch_;
   std::function<void(const ProgressUpdate&)> progress_;
   double interval_s_ = 1.0;

@@ -12,16 +12,23 @@
 #include "planning/planner.h"
 #include "planning/solution_check.h"
 #include "learning/car_model.h"
+#include "planning/ompl/ompl_planners.h"
 
 namespace kinoplan {
 
+const PlannerRegistry& ToolPlanners() {
+  static const PlannerRegistry* const planners =
+      new PlannerRegistry(CorePlanners().With(OmplPlannerEntries()));
+  return *planners;
+}
+
 absl::Status PlanRequest::Validate() const {
-  if (absl::Status s = CheckPlannerName(planner); !s.ok()) {
+  if (absl::Status s = ToolPlanners().CheckName(planner); !s.ok()) {
     // The binary //tools:fmt_star runs the planner "fmt": a hint for the
     // binary's name (and any NAME_star whose NAME is a planner).
     const std::string stem =
         absl::EndsWith(planner, "_star") ? planner.substr(0, planner.size() - 5) : "";
-    if (!stem.empty() && CheckPlannerName(stem).ok()) {
+    if (!stem.empty() && ToolPlanners().CheckName(stem).ok()) {
       return absl::InvalidArgumentError(
           absl::StrCat("--planner: unknown planner '", planner, "'; did you mean --planner=",
                        stem, "? (the binary //tools:", planner, " runs the planner ", stem, ")"));
@@ -69,6 +76,7 @@ absl::Status PlanRequest::Validate() const {
 Termination PlanRequest::MakeTermination() const {
   Termination t;
   t.time_limit_s = time_limit_s;
+  t.clock = clock;
   if (progress_s > 0) {
     t.progress_interval_s = progress_s;
     t.progress = [name = planner](const ProgressUpdate& u) {
@@ -97,7 +105,7 @@ std::string FormatProgress(const std::string& planner, const ProgressUpdate& u) 
 
 absl::StatusOr<std::unique_ptr<Planner>> MakePlanner(const PlanRequest& r) {
   if (absl::Status s = r.Validate(); !s.ok()) return s;
-  return MakePlanner(r.planner, r.config);
+  return ToolPlanners().Make(r.planner, r.config);
 }
 
 absl::StatusOr<std::unique_ptr<PlanningSetup>> MakeToolSetup(const Scenario& scenario,
