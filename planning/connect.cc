@@ -133,6 +133,11 @@ void CountedNeighborIndex::Radius(const Eigen::Vector2d& query, double r,
   index_.Radius(query, r, out);
 }
 
+void CountedNeighborIndex::Regrid(double cell_size) {
+  ScopedTimer t(&stats_->neighbor_s);
+  index_.Regrid(cell_size);
+}
+
 int CountedNeighborIndex::Nearest(const Eigen::Vector2d& query) {
   ScopedTimer t(&stats_->neighbor_s);
   ++stats_->neighbor_queries;

@@ -161,6 +161,9 @@ class CountedNeighborIndex {
       : index_(workspace.workspace_min(), workspace.workspace_max(), cell_size), stats_(stats) {}
 
   void Insert(int id, const Eigen::Vector2d& position) { index_.Insert(id, position); }
+  int size() const { return index_.size(); }
+  // NeighborIndex::Regrid, timed in stats.neighbor_s (not a query).
+  void Regrid(double cell_size);
   void Radius(const Eigen::Vector2d& query, double r, std::vector<int>* out);
   int Nearest(const Eigen::Vector2d& query);
 

@@ -38,7 +38,7 @@ class RrtSearch {
         tree_(result->tree),
         radius_(*problem.collision, options.radius, options.radius_eta,
                 std::min(options.max_radius, problem.max_radius), options.free_area_draws),
-        index_(*problem.collision, radius_.Radius(options.max_iterations), &result->stats),
+        index_(*problem.collision, radius_.Radius(1), &result->stats),
         connect_(problem, options.steer_tolerance, options.collision_resolution_s,
                  &result->stats),
         parents_(system_.state_dim()),
@@ -109,6 +109,10 @@ class RrtSearch {
       edge_ = Edge();
       goal_edge_failed_.push_back(0);
       index_.Insert(x_new, tree_.node(x_new).position);
+      if (index_.size() >= regrid_at_) {
+        index_.Regrid(radius_.Radius(index_.size()));
+        regrid_at_ *= 2;
+      }
       return x_new;
     }
     return -1;
@@ -198,7 +202,13 @@ class RrtSearch {
   PlannerResult* result_;
   Tree& tree_;
   const ConnectionRadiusRule radius_;
+  // Cells of about the radius for the nodes it holds, re-bucketed at every
+  // doubling (the rule's radius shrinks with n; the answers do not depend
+  // on the cells, only the query cost: cells sized for max_iterations made
+  // the early queries of a run with a large cap scan a huge, nearly empty
+  // grid).
   CountedNeighborIndex index_;
+  int regrid_at_ = 2;
   Connector connect_;
   ParentRanking parents_;
   PositionSampler sampler_;

@@ -10,25 +10,42 @@ namespace kinoplan {
 
 NeighborIndex::NeighborIndex(const Eigen::Vector2d& min, const Eigen::Vector2d& max,
                              double cell_size)
-    : min_(min), cell_(cell_size) {
-  KINOPLAN_CHECK(cell_size > 0) << cell_size;  // +inf allowed
+    : min_(min), extent_(max - min) {
   KINOPLAN_CHECK((max.array() >= min.array()).all() && min.allFinite() && max.allFinite());
+  Layout(ClampedCell(cell_size));
+}
+
+double NeighborIndex::ClampedCell(double cell_size) const {
+  KINOPLAN_CHECK(cell_size > 0) << cell_size;  // +inf allowed
   // A cell wider than the box holds all of it: clamp a huge (or infinite)
   // size to the box's larger side (the grid geometry never changes a
   // query's answer, only its cost).
-  const Eigen::Vector2d extent = max - min;
-  const double span = extent.maxCoeff();
+  const double span = extent_.maxCoeff();
   double cell = span > 0 ? std::min(cell_size, span) : (std::isfinite(cell_size) ? cell_size : 1.0);
   // Cap the grid at 2^20 cells: a tiny radius in a big workspace must not
   // exhaust memory (cells just hold more points then).
-  while ((std::floor(extent.x() / cell) + 1) * (std::floor(extent.y() / cell) + 1) >
+  while ((std::floor(extent_.x() / cell) + 1) * (std::floor(extent_.y() / cell) + 1) >
          (1 << 20)) {
     cell *= 2;
   }
+  return cell;
+}
+
+void NeighborIndex::Layout(double cell) {
   cell_ = cell;
-  nx_ = static_cast<int>(std::floor(extent.x() / cell_)) + 1;
-  ny_ = static_cast<int>(std::floor(extent.y() / cell_)) + 1;
-  cells_.resize(static_cast<size_t>(nx_) * ny_);
+  nx_ = static_cast<int>(std::floor(extent_.x() / cell_)) + 1;
+  ny_ = static_cast<int>(std::floor(extent_.y() / cell_)) + 1;
+  cells_.assign(static_cast<size_t>(nx_) * ny_, {});
+}
+
+void NeighborIndex::Regrid(double cell_size) {
+  const double cell = ClampedCell(cell_size);
+  if (cell == cell_) return;
+  std::vector<std::vector<Item>> old = std::move(cells_);
+  Layout(cell);
+  for (const std::vector<Item>& c : old) {
+    for (const Item& it : c) cells_[CellY(it.p.y()) * nx_ + CellX(it.p.x())].push_back(it);
+  }
 }
 
 int NeighborIndex::CellX(double x) const {

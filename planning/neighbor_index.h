@@ -6,12 +6,15 @@
 //   std::vector<int> out;
 //   index.Radius(query, r, &out);              // every id with |p - query| <= r, ascending id
 //   int nearest = index.Nearest(query);        // -1 when empty
+//   index.Regrid(smaller_r);                   // same points, cells of about smaller_r
 //
 // Cost: a radius query visits the ceil(r / cell)-ring of cells around the
 // query's cell, so with cell = r it is the 3x3 block: O(points in the block),
 // independent of the total number of points. Positions outside the box are
 // clamped to its border cells (still found, just in a border cell).
 // Results are sorted by id so that planners iterate them deterministically.
+// The answers never depend on the cell size (only their cost does), so a
+// caller whose query radius shrinks as it inserts (RRT*) may Regrid at will.
 #ifndef KINOPLAN_PLANNING_NEIGHBOR_INDEX_H_
 #define KINOPLAN_PLANNING_NEIGHBOR_INDEX_H_
 
@@ -30,6 +33,11 @@ class NeighborIndex {
 
   void Insert(int id, const Eigen::Vector2d& position);
   int size() const { return count_; }
+  // Re-buckets the points into cells of about `cell_size` (> 0, as in the
+  // constructor; O(size) when the cells change, nothing when they do not).
+  void Regrid(double cell_size);
+  // The cell size in use (after the constructor's clamping).
+  double cell_size() const { return cell_; }
 
   // Clears `out` and fills it with the ids within distance r (closed ball),
   // sorted ascending.
@@ -42,11 +50,17 @@ class NeighborIndex {
     int id;
     Eigen::Vector2d p;
   };
+  // A requested cell size clamped to the box's larger side, doubled until
+  // the grid has at most 2^20 cells.
+  double ClampedCell(double cell_size) const;
+  // cell_ = cell, the grid's dimensions, cells_ empty.
+  void Layout(double cell);
   int CellX(double x) const;
   int CellY(double y) const;
   const std::vector<Item>& Cell(int cx, int cy) const { return cells_[cy * nx_ + cx]; }
 
   Eigen::Vector2d min_;
+  Eigen::Vector2d extent_;
   double cell_;
   int nx_, ny_;
   int count_ = 0;

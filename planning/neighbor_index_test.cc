@@ -1,6 +1,7 @@
 #include "planning/neighbor_index.h"
 
 #include <algorithm>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -51,6 +52,41 @@ TEST(NeighborIndex, RadiusAndNearestMatchBruteForce) {
       EXPECT_EQ(index.Nearest(q), brute);
     }
   }
+}
+
+TEST(NeighborIndex, RegridKeepsEveryAnswer) {
+  // RRT*'s use: inserts interleaved with queries, the cells shrunk at every
+  // doubling; each answer equals brute force and the other grid's.
+  Rng rng(11);
+  NeighborIndex regridded({0, 0}, {20, 10}, std::numeric_limits<double>::infinity());
+  NeighborIndex fine({0, 0}, {20, 10}, 1e-4);  // the 2^20-cell cap
+  std::vector<Eigen::Vector2d> pts;
+  double cell = 20;
+  for (int i = 0; i < 3000; ++i) {
+    const Eigen::Vector2d p(UniformIn(&rng, -1, 21), UniformIn(&rng, -1, 11));
+    pts.push_back(p);
+    regridded.Insert(i, p);
+    fine.Insert(i, p);
+    if ((i & (i + 1)) == 0) {  // i + 1 a power of two
+      cell *= 0.7;
+      regridded.Regrid(cell);
+      EXPECT_NEAR(regridded.cell_size(), cell, 1e-12);
+      EXPECT_EQ(regridded.size(), i + 1);
+    }
+    const Eigen::Vector2d q(UniformIn(&rng, -2, 22), UniformIn(&rng, -2, 12));
+    for (double r : {0.0, cell, 3 * cell, 30.0}) {
+      std::vector<int> a, b;
+      regridded.Radius(q, r, &a);
+      fine.Radius(q, r, &b);
+      EXPECT_EQ(a, BruteRadius(pts, q, r)) << i << " r " << r;
+      EXPECT_EQ(a, b);
+    }
+    EXPECT_EQ(regridded.Nearest(q), fine.Nearest(q));
+  }
+  const double before = regridded.cell_size();
+  regridded.Regrid(before);  // same cells: nothing moves
+  EXPECT_EQ(regridded.cell_size(), before);
+  EXPECT_EQ(regridded.size(), 3000);
 }
 
 TEST(NeighborIndex, EmptyAndExactBoundary) {

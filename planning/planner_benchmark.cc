@@ -3,8 +3,12 @@
 // neighbour search and edge (collision) checks.
 //
 //   bazel run --config=bench //planning:planner_benchmark
+#include <algorithm>
+#include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "benchmark/benchmark.h"
 #include "planning/fmt_pff.h"
@@ -86,10 +90,51 @@ void BM_KinoRrtStar(benchmark::State& state) {
   Run(state, planner);
 }
 
+// Kino-RRT* under a time limit (0.1 s) with max_iterations = range(0):
+// the median over seeds 1-10 of its first solution's time and cost, and
+// the median cost and iterations at 0.1 s. Its tree and plans do not depend on the cap
+// (only the iterations it is allowed); its speed did when the neighbour
+// index was sized for the cap.
+void BM_KinoRrtStarFirstSolution(benchmark::State& state) {
+  std::vector<double> first_s, first_cost, end_cost, iterations;
+  for (auto _ : state) {
+    for (uint64_t seed = 1; seed <= 10; ++seed) {
+      KinoRrtStarOptions o;
+      o.max_iterations = static_cast<int>(state.range(0));
+      o.seed = seed;
+      KinoRrtStar planner(o);
+      Termination stop;
+      stop.time_limit_s = 0.1;
+      PlannerResult r = planner.Solve(Forest().problem(), stop);
+      if (r.anytime.empty()) continue;
+      first_s.push_back(r.anytime.front().time_s);
+      first_cost.push_back(r.anytime.front().cost);
+      end_cost.push_back(r.cost);
+      iterations.push_back(static_cast<double>(r.stats.samples));
+    }
+  }
+  auto median = [](std::vector<double> v) {
+    if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  state.counters["first_ms"] = 1e3 * median(first_s);
+  state.counters["first_cost"] = median(first_cost);
+  state.counters["cost_0.1s"] = median(end_cost);
+  state.counters["iterations_0.1s"] = median(iterations);
+  state.counters["solved_runs"] = first_s.size();
+}
+
 BENCHMARK(BM_FmtPff)->Arg(500)->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FmtPffPaper)->Arg(500)->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fmt)->Arg(500)->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_KinoRrtStar)->Arg(500)->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_KinoRrtStarFirstSolution)
+    ->Arg(100000)
+    ->Arg(160000)
+    ->Arg(10000000)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace kinoplan
