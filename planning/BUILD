@@ -599,7 +599,10 @@ cc_test(
     name = "fmt_pff_test",
     size = "medium",
     srcs = ["fmt_pff_test.cc"],
-    data = ["//data:scenarios"],
+    data = [
+        "testdata/di_open.json",
+        "//data:scenarios",
+    ],
     deps = [
         ":fmt_pff",
         ":fmt_star",

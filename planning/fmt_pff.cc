@@ -105,6 +105,7 @@ class PffBatches {
         rng_(fmt_.seed) {}
 
   void Run() {
+    if (batches_ && o_.direct_first) TryDirect();
     for (int n = fmt_.num_samples;; ++batch_) {
       if (!DrawBatch(n)) break;
       result_->stats.samples = n;
@@ -124,7 +125,7 @@ class PffBatches {
         last_.status = PlannerStatus::kSolved;
       } else {
         AddStats(b.stats, &result_->stats);
-        if (best_batch_ < 0) KeepTree(&b, r);
+        if (best_batch_ < 0 && !direct_) KeepTree(&b, r);
         last_.status = b.status;
         last_.message = b.message;
       }
@@ -154,6 +155,31 @@ class PffBatches {
     return false;
   }
 
+  // Deviation 7: the edge start -> goal (Algorithm 1's connection from the
+  // start, without the radius); when it connects, a two-node tree is the
+  // first solution (logged, kept and refined like a batch's) and bounds the
+  // batches' rewire passes.
+  void TryDirect() {
+    PlannerResult d;
+    Connector connect(problem_, fmt_.steer_tolerance, fmt_.collision_resolution_s, &d.stats);
+    d.tree.AddRoot(*problem_.system, problem_.start);
+    Edge edge;
+    const ConnectOutcome outcome =
+        connect.TryConnect(d.tree.node(0), samples_.Target(SampleSet::kGoal), &edge);
+    AddStats(d.stats, &result_->stats);
+    if (outcome != ConnectOutcome::kConnected) return;
+    d.goal_node = d.tree.AddChild(*problem_.system, 0, std::move(edge));
+    const double cost = d.tree.node(d.goal_node).cost;
+    direct_ = true;
+    Log(deadline_.elapsed_s(), cost);
+    best_ = cost;
+    result_->goal_node = d.goal_node;
+    result_->tree = std::move(d.tree);
+    result_->radius = 0.0;
+    result_->samples.clear();
+    if (o_.refine) RefineBest();
+  }
+
   // Deviation 1: the floor under the default rule.
   double BatchRadius(int n) const {
     double r = rule_.Radius(n);
@@ -166,7 +192,11 @@ class PffBatches {
   // known cost. Returns the batch's cost.
   double RewireBatch(PlannerResult* b) {
     const double fmt_cost = b->tree.node(b->goal_node).cost;
-    if (fmt_cost < best_) Log(b->anytime.front().time_s, fmt_cost);
+    // Under a time limit, batch 0 with the path pass: Algorithm 1's solution
+    // is reported after that pass, as the better of the two (deviation 6).
+    const bool early = batches_ && batch_ == 0 && o_.path_rewire_first && rewire_;
+    const bool defer = early && o_.report_after_path_rewire;
+    if (fmt_cost < best_ && !defer) Log(b->anytime.front().time_s, fmt_cost);
     if (!rewire_) return fmt_cost;
     Connector connect(problem_, fmt_.steer_tolerance, fmt_.collision_resolution_s, &b->stats);
     // One pass, pruned by the best cost known; its solution logged.
@@ -180,8 +210,8 @@ class PffBatches {
       if (o.improved) Log(deadline_.elapsed_s(), b->tree.node(b->goal_node).cost);
     };
     // Under a time limit, batch 0's cheap passes first (deviations 4 and 5).
-    const bool early = batches_ && batch_ == 0 && o_.path_rewire_first;
     if (early) pass(/*path_only=*/true, o_.through_states);
+    if (defer) Log(deadline_.elapsed_s(), b->tree.node(b->goal_node).cost);
     if (early && o_.through_states) pass(/*path_only=*/false, /*through_states=*/false);
     pass(/*path_only=*/false, o_.through_states);
     return b->tree.node(b->goal_node).cost;
@@ -237,6 +267,14 @@ class PffBatches {
   }
 
   void Finish() {
+    if (best_batch_ < 0 && direct_) {
+      result_->status = PlannerStatus::kSolved;
+      result_->message = absl::StrFormat(
+          "solved: cost %.6g by the direct edge start -> goal (%d batches, none cheaper), %d "
+          "expansions",
+          best_, batch_ + 1, expansions_);
+      return;
+    }
     if (best_batch_ >= 0) {
       result_->status = PlannerStatus::kSolved;
       result_->message = absl::StrFormat(
@@ -266,6 +304,7 @@ class PffBatches {
   double refine_s_ = 0.0;  // all the refinements' wall time
   int64_t expansions_ = 0;
   int best_batch_ = -1, best_n_ = 0, batch_ = 0;
+  bool direct_ = false;  // the direct edge (deviation 7) solved
   PlannerResult last_;  // the last batch's search (status and message when nothing solved)
 };
 

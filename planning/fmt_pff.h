@@ -9,6 +9,8 @@
 //   Termination stop;  stop.time_limit_s = 1.0;
 //   PlannerResult any = planner.Solve(problem, stop);   // batches 1000, 2000, 4000, ... ; the best
 //
+// Under a time limit, before batch 0: the edge start -> goal (deviation 7);
+// when it connects it is the first solution.
 // Per batch b (n_b = fmt.num_samples * 2^b):
 //  - samples: the first n_b draws of ONE stream (Rng(seed), the position
 //    sampler of sample_set.h's DrawSamples), so batch 0 draws exactly what
@@ -24,8 +26,8 @@
 //  - the best solution is kept; each improvement is logged in
 //    result.anytime (time on Solve()'s clock, iteration = FMT expansions
 //    summed over the batches so far, cost): the FMT solution of a batch when
-//    it beats the best so far, then the rewired ones (path-only, full) when
-//    lower still;
+//    it beats the best so far (batch 0 under a time limit: not by itself,
+//    deviation 6), then the rewired ones (path-only, full) when lower still;
 //  - with `refine`, the batch's (rewired) solution, when it is the new best,
 //    refined (RefinePlan); its refined cost logged when it is lower than
 //    every cost logged before, and the best refinement kept in
@@ -119,6 +121,42 @@
 //   through-state full pass: di_walls r = 4 then lost to Kino-RRT* at 3 of
 //   10 points (0.961-0.995 from 0.08 to 0.22 s, load 8-9), the extra
 //   plain pass restores it (>= 1.02 at all 10 points).
+// Deviation from Algorithm 1 (6), the first solution reported after the
+//   path pass (only with a time limit and deviation 4;
+//   report_after_path_rewire): batch 0's Algorithm 1 solution is not logged
+//   by itself; the first log entry is the path-only pass's solution (never
+//   costlier), at the time that pass ends. The plan is unchanged (tested).
+//   Why: compare's first fmt_pff point is where more than half the seeds
+//   have a solution, and there fmt_pff's median was Algorithm 1's raw
+//   first-batch solution, which lost to Kino-RRT* (di_forest rule 0.857,
+//   43 of the 50 random worlds at that point); the path pass costs ~0.3-0.5
+//   ms and cuts the raw cost by 3-24 %, median 12 % (di_forest, seeds 1-10: raw 18.4 ->
+//   path 16.3; docs/results/issue9/dev5/di_forest/compare.csv).
+// Deviation from Algorithm 1 (7), the direct edge first (only with a time
+//   limit; direct_first): before batch 0, the edge start -> goal (steered
+//   and checked like any of Algorithm 1's edges, to the goal target); when
+//   it connects, the two-node tree is the first solution (logged at once,
+//   kept, refined with `refine`) and its cost bounds every rewire pass.
+//   Why: where the straight connection is free, Kino-RRT* has it from its
+//   first iteration (its radius for a one-node tree reaches the goal) while
+//   Algorithm 1 needs the goal within r of a settled sample: env_033
+//   (generator seed 11) lost to Kino-RRT* at its first four points (0.789)
+//   and found the same 9.719 only at its last. One steer call. Measured: it
+//   connects in 17 of the 50 random worlds (all seeds; none of the shipped
+//   scenarios): env_033 seed 1's first solution at 0.85 ms instead of 26
+//   ms (load 7), the same cost.
+// Deviations 6 and 7 together, measured (the 50 random worlds of generator
+//   seed 11, compare --planners=fmt_pff,kino_rrt_star --seeds=5
+//   --time_limit=0.2, the two interleaved per seed, taskset -c 1, load
+//   10-15, Kino-RRT* with its regridded neighbour index): fmt_pff's median
+//   <= Kino-RRT*'s at every fmt_pff point in 5 of 50 worlds without them
+//   (worst 0.475, env_045: 22.78 raw against 10.81; the misses at the first
+//   points), 33 of 50 with them (worst 0.837, env_003; 13 of the 17 misses
+//   only at the first point, the others at most 0.99 after it: env_008,
+//   010, 024, 032). Also tried and not adopted: a third early pass over the
+//   nodes within 2 m of the path (exact_rewire's graph restricted to that
+//   corridor) after the path pass: no clear change at the first points on
+//   the 17 worlds that still miss (0.1 s runs at load 13; within noise).
 #ifndef KINOPLAN_PLANNING_FMT_PFF_H_
 #define KINOPLAN_PLANNING_FMT_PFF_H_
 
@@ -146,6 +184,13 @@ struct FmtPffOptions {
   // Under a time limit, a path-only exact rewire (exact_rewire.h's
   // path_only) before the full one, its solution logged (deviation 4).
   bool path_rewire_first = true;
+  // With path_rewire_first: batch 0's Algorithm 1 solution is not logged by
+  // itself; the first log entry is the path pass's (never costlier), at the
+  // time that pass ends (deviation 6). The plan is the same either way.
+  bool report_after_path_rewire = true;
+  // Under a time limit, the edge start -> goal tried before batch 0; when it
+  // connects it is the first solution (deviation 7).
+  bool direct_first = true;
   // Deviation 5: through states in the rewire passes (exact_rewire.h).
   bool through_states = true;
   // Anytime batches stop before n would exceed this; >= fmt.num_samples.

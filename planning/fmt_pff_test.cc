@@ -96,7 +96,16 @@ TEST_P(FmtPffTest, BatchesAreMonotoneCheckedAndDeterministic) {
   const PlannerResult first = FmtPff(Options(250, 1)).Solve(s->problem(), {});
   if (first.solved()) {
     EXPECT_LE(a.cost, first.cost);
-    EXPECT_EQ(a.anytime.front().cost, first.anytime.front().cost);
+    // Deviation 6: batch 0's first entry is the path pass's, never costlier
+    // than Algorithm 1's; with it off, Algorithm 1's solution comes first.
+    EXPECT_LE(a.anytime.front().cost, first.anytime.front().cost);
+    FmtPffOptions raw = o;
+    raw.report_after_path_rewire = false;
+    const PlannerResult c = FmtPff(raw).Solve(s->problem(), Limit(1000));
+    ExpectSamePlan(a, c);
+    EXPECT_EQ(c.anytime.front().cost, first.anytime.front().cost);
+    ASSERT_GE(c.anytime.size(), 2u);
+    EXPECT_EQ(a.anytime.front().cost, c.anytime[1].cost) << "the path pass improves on both";
   } else {
     EXPECT_EQ(first.status, PlannerStatus::kNoSolution) << first.message;
     EXPECT_GT(a.anytime.front().iteration, first.anytime.empty() ? 0 : 1);
@@ -177,6 +186,29 @@ TEST_P(FmtPffTest, RefinementWithThePlannersCheckerPassesTheExactCheck) {
   const absl::Status check = CheckSolution(s->problem(), s->exact_checker(),
                                            r.refinement->trajectory, r.refinement->cost_after);
   EXPECT_TRUE(check.ok()) << check;
+}
+
+// Deviation 7: under a time limit, on an open world the direct edge start
+// -> goal is the first logged solution (before any FMT expansion) and
+// bounds the batches; the result passes the check and is never costlier.
+// Without a time limit (a fixed-n run) it is not tried.
+TEST(FmtPffDirect, OpenWorldLogsTheDirectEdgeFirst) {
+  auto s = LoadPlanningSetup("planning/testdata/di_open.json", {}).value();
+  FmtPffOptions o = Options(250, 1);
+  o.max_samples = 500;
+  const PlannerResult a = FmtPff(o).Solve(s->problem(), Limit(1000));
+  ExpectChecked(*s, a);
+  EXPECT_EQ(a.anytime.front().iteration, 0) << "logged before the first expansion";
+  EXPECT_LE(a.cost, a.anytime.front().cost);
+  FmtPffOptions off = o;
+  off.direct_first = false;
+  const PlannerResult b = FmtPff(off).Solve(s->problem(), Limit(1000));
+  ExpectChecked(*s, b);
+  EXPECT_GT(b.anytime.front().iteration, 0);
+  EXPECT_LE(a.cost, b.cost);
+  const PlannerResult fixed = FmtPff(Options(250, 1)).Solve(s->problem(), {});
+  ASSERT_TRUE(fixed.solved()) << fixed.message;
+  EXPECT_GT(fixed.anytime.front().iteration, 0) << "fixed n: no direct edge";
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, FmtPffTest, testing::Values("di_forest", "di_walls"));
