@@ -20,6 +20,8 @@
 //    RefinePlan, a series "<planner>+refine" (time = the planner's + the
 //    refinement's; an anytime planner's final solution gives one point per
 //    seed).
+// Runs go seed by seed, the planners interleaved within a seed (a change
+// of the machine's load hits them alike).
 // Writes DIR/compare.csv (planner, seed, samples, time_s, cost; cost empty
 // when unsolved; for an anytime planner `samples` is the iteration of the
 // improvement: Kino-RRT*'s iteration, fmt_pff's FMT expansions), DIR/
@@ -258,10 +260,18 @@ int CompareMain(int argc, char** argv) {
     absl::StrAppendFormat(&csv, "%s,%d,%d,%.6f,%s\n", name, seed, n, t,
                           std::isfinite(cost) ? absl::StrFormat("%.9g", cost) : "");
   };
+  // Seeds outer, planners inner: the planners interleaved, so that a change
+  // of the machine's load hits them alike.
+  std::vector<Series> plains, refineds;
   for (const std::string& planner : planners) {
-    const bool anytime = FindPlanner(planner)->anytime;
-    Series plain{planner, anytime, {}}, refined{planner + "+refine", false, {}};
-    for (int seed = 1; seed <= seeds; ++seed) {
+    plains.push_back({planner, FindPlanner(planner)->anytime, {}});
+    refineds.push_back({planner + "+refine", false, {}});
+  }
+  for (int seed = 1; seed <= seeds; ++seed) {
+    for (size_t k = 0; k < planners.size(); ++k) {
+      const std::string& planner = planners[k];
+      const bool anytime = plains[k].anytime;
+      Series &plain = plains[k], &refined = refineds[k];
       std::vector<int> counts = sample_counts;
       if (anytime) counts = {planner == "kino_rrt_star" ? rrt_iterations : sample_counts.front()};
       for (int n : counts) {
@@ -319,8 +329,10 @@ int CompareMain(int argc, char** argv) {
         }
       }
     }
-    series.push_back(std::move(plain));
-    if (refine) series.push_back(std::move(refined));
+  }
+  for (size_t k = 0; k < planners.size(); ++k) {
+    series.push_back(std::move(plains[k]));
+    if (refine) series.push_back(std::move(refineds[k]));
   }
 
   // Curves.
