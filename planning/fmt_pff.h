@@ -147,16 +147,15 @@
 //   ms (load 7), the same cost.
 // Deviations 6 and 7 together, measured (the 50 random worlds of generator
 //   seed 11, compare --planners=fmt_pff,kino_rrt_star --seeds=5
-//   --time_limit=0.2, the two interleaved per seed, taskset -c 1, load
-//   10-15, Kino-RRT* with its regridded neighbour index): fmt_pff's median
-//   <= Kino-RRT*'s at every fmt_pff point in 5 of 50 worlds without them
-//   (worst 0.475, env_045: 22.78 raw against 10.81; the misses at the first
-//   points), 33 of 50 with them (worst 0.837, env_003; 13 of the 17 misses
-//   only at the first point, the others at most 0.99 after it: env_008,
-//   010, 024, 032). Also tried and not adopted: a third early pass over the
-//   nodes within 2 m of the path (exact_rewire's graph restricted to that
+//   --time_limit=0.2, taskset -c 1, the two runs back to back at load 8-11,
+//   Kino-RRT* with its regridded neighbour index in both;
+//   docs/results/issue9/dev7/ablation/): fmt_pff's median <= Kino-RRT*'s at
+//   every fmt_pff point in 1 of 50 worlds without them (worst 0.638), 32 of
+//   50 with them (worst 0.869; 11 of the 16 misses only at the first
+//   point). Also tried and not adopted: a third early pass over the nodes
+//   within 2 m of the path (exact_rewire's graph restricted to that
 //   corridor) after the path pass: no clear change at the first points on
-//   the 17 worlds that still miss (0.1 s runs at load 13; within noise).
+//   the 17 worlds that still missed (0.1 s runs at load 13; within noise).
 #ifndef KINOPLAN_PLANNING_FMT_PFF_H_
 #define KINOPLAN_PLANNING_FMT_PFF_H_
 
