@@ -34,6 +34,8 @@
 //    experiment (the scenario), one log planner per series (fixed-n series:
 //    one per sample count, "<planner>_n<N>"), one run per seed, with a
 //    progress table for the anytime ones.
+// Runs go seed by seed, the planners interleaved within a seed (a change
+// of the machine's load hits them alike).
 // Writes DIR/compare.csv (planner, seed, samples, time_s, cost; cost empty
 // when unsolved; for an anytime planner `samples` is the iteration of the
 // improvement: Kino-RRT*'s iteration, fmt_pff's FMT expansions), DIR/
@@ -350,16 +352,29 @@ int CompareMain(int argc, char** argv) {
     }
     return r;
   };
+  // Seeds outer, planners inner: the planners interleaved, so that a change
+  // of the machine's load hits them alike.
+  struct Job {
+    const PlannerEntry* entry;
+    bool refine_this;      // OMPL's planners are baselines: their solutions are not refined
+    bool refined_anytime;  // refines each improvement itself (fmt_pff): a second run
+    Series plain, refined;
+  };
+  std::vector<Job> jobs;
   for (const std::string& planner : planners) {
     const PlannerEntry& entry = *ToolPlanners().Find(planner);
-    const bool anytime = entry.anytime;
-    // OMPL's planners are baselines: their solutions are not refined.
-    const bool refine_this = refine && CorePlanners().Find(planner) != nullptr;
-    // A planner that refines each improvement itself (fmt_pff) gives an
-    // anytime refined series from a second run; the others one point per run.
-    const bool refined_anytime = anytime && entry.refines_itself;
-    Series plain{planner, anytime, {}}, refined{planner + "+refine", refined_anytime, {}};
-    for (int seed = 1; seed <= seeds; ++seed) {
+    const bool refined_anytime = entry.anytime && entry.refines_itself;
+    jobs.push_back({&entry, refine && CorePlanners().Find(planner) != nullptr, refined_anytime,
+                    Series{planner, entry.anytime, {}},
+                    Series{planner + "+refine", refined_anytime, {}}});
+  }
+  for (int seed = 1; seed <= seeds; ++seed) {
+    for (Job& job : jobs) {
+      const std::string& planner = job.plain.name;
+      const PlannerEntry& entry = *job.entry;
+      const bool anytime = entry.anytime;
+      const bool refine_this = job.refine_this, refined_anytime = job.refined_anytime;
+      Series &plain = job.plain, &refined = job.refined;
       std::vector<int> counts = sample_counts;
       if (anytime) counts = {entry.samples_are_iterations ? rrt_iterations : sample_counts.front()};
       for (int n : counts) {
@@ -433,8 +448,9 @@ int CompareMain(int argc, char** argv) {
         }
       }
     }
-    series.push_back(std::move(plain));
-    if (refine_this) series.push_back(std::move(refined));
+  for (Job& job : jobs) {
+    series.push_back(std::move(job.plain));
+    if (job.refine_this) series.push_back(std::move(job.refined));
   }
 
   // Curves.
