@@ -40,6 +40,32 @@ cc_library(
     ],
 )
 
+# float32 inference copy of an Mlp, AVX2+FMA chosen at run time (the car
+# steering's hot loops).
+cc_library(
+    name = "mlp_f32",
+    srcs = ["mlp_f32.cc"],
+    hdrs = ["mlp_f32.h"],
+    deps = [
+        ":mlp",
+        "//base:check",
+        "//third_party:eigen",
+    ],
+)
+
+cc_test(
+    name = "mlp_f32_test",
+    size = "small",
+    srcs = ["mlp_f32_test.cc"],
+    data = ["//models:car"],
+    deps = [
+        ":car_model",
+        ":mlp",
+        ":mlp_f32",
+        "//third_party:gtest_main",
+    ],
+)
+
 cc_library(
     name = "mlp_io",
     srcs = ["mlp_io.cc"],

@@ -1,0 +1,214 @@
+#include "learning/mlp_f32.h"
+
+#include <algorithm>
+#include <utility>
+
+#include "base/check.h"
+
+#if defined(__x86_64__) || defined(__i386__)
+#define KINOPLAN_MLP_F32_X86 1
+#else
+#define KINOPLAN_MLP_F32_X86 0
+#endif
+
+// Every helper of the kernel body is always_inline, so that it is compiled
+// with the instruction set of the entry point it is inlined into.
+#define KINOPLAN_F32_INLINE inline __attribute__((always_inline))
+
+// The kernels' vectors are passed by value between always_inline helpers
+// only (no ABI boundary); GCC's note on the 32-byte vector ABI is moot.
+#pragma GCC diagnostic ignored "-Wpsabi"
+
+namespace kinoplan {
+namespace {
+
+// 8 floats, may_alias: MlpF32Block storage is read and written through it.
+typedef float Vec __attribute__((vector_size(32), may_alias, aligned(32)));
+constexpr int kLanes = 8;
+
+KINOPLAN_F32_INLINE Vec Splat(float x) { return Vec{} + x; }
+
+// Eigen's generic_fast_tanh_float (Eigen/src/Core/MathFunctionsImpl.h,
+// MPL2): p(x) / q(x), clamped to the range where it stays below 1 in float
+// arithmetic without FMA (the clamp Eigen uses when it has no FMA; also safe
+// with FMA); |x| < 4e-4 returns x.
+KINOPLAN_F32_INLINE Vec Tanh(const Vec& a) {
+  const Vec c = Splat(7.90531110763549805f);
+  Vec x = a > c ? c : a;
+  x = x < -c ? -c : x;
+  const Vec abs_a = a < Splat(0.0f) ? -a : a;
+  const Vec x2 = x * x;
+  Vec p = x2 * Splat(-2.76076847742355e-16f) + Splat(2.00018790482477e-13f);
+  p = x2 * p + Splat(-8.60467152213735e-11f);
+  p = x2 * p + Splat(5.12229709037114e-08f);
+  p = x2 * p + Splat(1.48572235717979e-05f);
+  p = x2 * p + Splat(6.37261928875436e-04f);
+  p = x2 * p + Splat(4.89352455891786e-03f);
+  p = x * p;
+  Vec q = x2 * Splat(1.19825839466702e-06f) + Splat(1.18534705686654e-04f);
+  q = x2 * q + Splat(2.26843463243900e-03f);
+  q = x2 * q + Splat(4.89352518554385e-03f);
+  const Vec r = p / q;
+  return abs_a < Splat(4e-4f) ? a : r;
+}
+
+KINOPLAN_F32_INLINE Vec Relu(const Vec& a) { return a > Splat(0.0f) ? a : Splat(0.0f); }
+
+// out[v0 .. v0 + B) = bias + W x for B whole vectors of outputs: B
+// independent accumulator chains (B = 8 covers FMA latency x throughput).
+template <int B>
+KINOPLAN_F32_INLINE void Block(const MlpF32::Layer& layer, int v0, const float* x, Vec* out) {
+  const int vecs = layer.vecs_out;
+  const Vec* w = reinterpret_cast<const Vec*>(layer.weight.data()) + v0;
+  const Vec* bias = reinterpret_cast<const Vec*>(layer.bias.data());
+  Vec acc[B];
+#pragma GCC unroll 8
+  for (int b = 0; b < B; ++b) acc[b] = bias[v0 + b];
+  for (int j = 0; j < layer.n_in; ++j, w += vecs) {
+    const Vec xj = Splat(x[j]);
+#pragma GCC unroll 8
+    for (int b = 0; b < B; ++b) acc[b] += w[b] * xj;
+  }
+#pragma GCC unroll 8
+  for (int b = 0; b < B; ++b) out[v0 + b] = acc[b];
+}
+
+// One vector of outputs, the inputs split over 4 chains (a narrow output
+// layer would otherwise be one chain of n_in dependent FMAs).
+KINOPLAN_F32_INLINE void Single(const MlpF32::Layer& layer, int v, const float* x, Vec* out) {
+  const int vecs = layer.vecs_out;
+  const Vec* w = reinterpret_cast<const Vec*>(layer.weight.data()) + v;
+  Vec acc0 = reinterpret_cast<const Vec*>(layer.bias.data())[v], acc1 = Splat(0.0f), acc2 = Splat(0.0f), acc3 = Splat(0.0f);
+  int j = 0;
+  for (; j + 4 <= layer.n_in; j += 4, w += 4 * vecs) {
+    acc0 += w[0] * Splat(x[j]);
+    acc1 += w[vecs] * Splat(x[j + 1]);
+    acc2 += w[2 * vecs] * Splat(x[j + 2]);
+    acc3 += w[3 * vecs] * Splat(x[j + 3]);
+  }
+  for (; j < layer.n_in; ++j, w += vecs) acc0 += w[0] * Splat(x[j]);
+  out[v] = (acc0 + acc1) + (acc2 + acc3);
+}
+
+KINOPLAN_F32_INLINE void ForwardBody(const std::vector<MlpF32::Layer>& layers,
+                                     MlpF32Block* a, MlpF32Block* b, const float** result) {
+  Vec* in = reinterpret_cast<Vec*>(a);
+  Vec* out = reinterpret_cast<Vec*>(b);
+  for (const MlpF32::Layer& layer : layers) {
+    const float* x = reinterpret_cast<const float*>(in);
+    int v = 0;
+    for (; v + 8 <= layer.vecs_out; v += 8) Block<8>(layer, v, x, out);
+    for (; v < layer.vecs_out; ++v) Single(layer, v, x, out);
+    if (layer.activation == Activation::kTanh) {
+      for (int i = 0; i < layer.vecs_out; ++i) out[i] = Tanh(out[i]);
+    } else if (layer.activation == Activation::kRelu) {
+      for (int i = 0; i < layer.vecs_out; ++i) out[i] = Relu(out[i]);
+    }
+    std::swap(in, out);
+  }
+  *result = reinterpret_cast<const float*>(in);
+}
+
+void ForwardPortable(const std::vector<MlpF32::Layer>& layers, MlpF32Block* a,
+                     MlpF32Block* b, const float** result) {
+  ForwardBody(layers, a, b, result);
+}
+
+#if KINOPLAN_MLP_F32_X86
+__attribute__((target("avx2,fma"))) void ForwardAvx2Fma(
+    const std::vector<MlpF32::Layer>& layers, MlpF32Block* a, MlpF32Block* b,
+    const float** result) {
+  ForwardBody(layers, a, b, result);
+}
+#endif
+
+}  // namespace
+
+const char* MlpKernelName(MlpKernel kernel) {
+  switch (kernel) {
+    case MlpKernel::kAuto:
+      return "auto";
+    case MlpKernel::kPortable:
+      return "portable";
+    case MlpKernel::kAvx2Fma:
+      return "avx2_fma";
+  }
+  return "unknown";
+}
+
+bool CpuHasAvx2Fma() {
+#if KINOPLAN_MLP_F32_X86
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+#else
+  return false;
+#endif
+}
+
+MlpF32::MlpF32(const Mlp& net, MlpKernel kernel) {
+  KINOPLAN_CHECK(net.Validate().ok()) << net.Validate().message();
+  if (kernel == MlpKernel::kAuto) {
+    kernel = CpuHasAvx2Fma() ? MlpKernel::kAvx2Fma : MlpKernel::kPortable;
+  }
+  KINOPLAN_CHECK(kernel != MlpKernel::kAvx2Fma || CpuHasAvx2Fma())
+      << "the avx2_fma kernel needs a CPU with AVX2 and FMA";
+  kernel_ = kernel;
+#if KINOPLAN_MLP_F32_X86
+  forward_ = kernel == MlpKernel::kAvx2Fma ? &ForwardAvx2Fma : &ForwardPortable;
+#else
+  forward_ = &ForwardPortable;
+#endif
+  const auto vecs = [](Eigen::Index n) { return static_cast<int>((n + kLanes - 1) / kLanes); };
+  max_vecs_ = vecs(net.input_dim());
+  for (const MlpLayer& l : net.layers()) {
+    Layer layer;
+    layer.n_in = static_cast<int>(l.weight.cols());
+    layer.vecs_out = vecs(l.weight.rows());
+    layer.activation = l.activation;
+    layer.weight.assign(static_cast<size_t>(layer.n_in) * layer.vecs_out, MlpF32Block{});
+    layer.bias.assign(layer.vecs_out, MlpF32Block{});
+    for (Eigen::Index i = 0; i < l.weight.rows(); ++i) {
+      layer.bias[i / kLanes].f[i % kLanes] = static_cast<float>(l.bias[i]);
+      for (int j = 0; j < layer.n_in; ++j) {
+        layer.weight[j * layer.vecs_out + i / kLanes].f[i % kLanes] =
+            static_cast<float>(l.weight(i, j));
+      }
+    }
+    max_vecs_ = std::max(max_vecs_, layer.vecs_out);
+    layers_.push_back(std::move(layer));
+  }
+  input_mean_ = net.input_mean();
+  input_std_ = net.input_std();
+  output_mean_ = net.output_mean();
+  output_std_ = net.output_std();
+}
+
+void MlpF32::Evaluate(const double* x, MlpF32Workspace* ws, double* y) const {
+  KINOPLAN_CHECK(forward_ != nullptr) << "MlpF32 not built from a network";
+  KINOPLAN_CHECK(ws != nullptr && static_cast<int>(ws->a_.size()) >= max_vecs_ &&
+                 static_cast<int>(ws->b_.size()) >= max_vecs_)
+      << "workspace too small";
+  float* in = ws->a_.data()->f;
+  for (int i = 0; i < input_dim(); ++i) {
+    in[i] = static_cast<float>((x[i] - input_mean_[i]) / input_std_[i]);
+  }
+  const float* out = nullptr;
+  forward_(layers_, ws->a_.data(), ws->b_.data(), &out);
+  for (int i = 0; i < output_dim(); ++i) {
+    y[i] = output_mean_[i] + output_std_[i] * static_cast<double>(out[i]);
+  }
+}
+
+void MlpF32::EvaluateBatch(const Eigen::Ref<const Eigen::MatrixXd>& X, MlpF32Workspace* ws,
+                           Eigen::Ref<Eigen::MatrixXd> Y) const {
+  KINOPLAN_CHECK(X.rows() == input_dim() && Y.rows() == output_dim() && Y.cols() == X.cols());
+  // One input at a time: a 64-wide layer's weights (16 KB) stay in L1 and
+  // each matrix-vector product already runs 8 independent FMA chains, so
+  // blocking columns gains nothing at these sizes (learning/mlp_benchmark).
+  for (Eigen::Index i = 0; i < X.cols(); ++i) Evaluate(X.col(i).data(), ws, Y.col(i).data());
+}
+
+MlpF32Workspace::MlpF32Workspace(const MlpF32& net)
+    : a_(std::max(1, net.max_vecs())), b_(std::max(1, net.max_vecs())) {}
+
+}  // namespace kinoplan
