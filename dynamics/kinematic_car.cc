@@ -22,6 +22,33 @@ Bounds KinematicCar::DefaultBounds() {
 KinematicCar::KinematicCar(Bounds bounds)
     : System("kinematic_car", kStateDim, kControlDim, {kX, kY}, std::move(bounds)) {}
 
+KinematicCar::State KinematicCar::Rk4Hold(const State& x, const Control& u, double T,
+                                          int steps) {
+  const double h = T / steps;
+  const double w = u[kOmega], a = u[kAccel];
+  // Rk4StepFixed's heading and speed increments: (h / 6) (k1 + 2 (k2 + k3) + k4).
+  const double dtheta = (h / 6.0) * ((w + 2.0 * (w + w)) + w);
+  const double dv = (h / 6.0) * ((a + 2.0 * (a + a)) + a);
+  const double ch = std::cos(0.5 * h * w), sh = std::sin(0.5 * h * w);
+  double px = x[kX], py = x[kY], theta = x[kTheta], v = x[kV];
+  double c = std::cos(theta), s = std::sin(theta);
+  for (int k = 0; k < steps; ++k) {
+    const double cm = c * ch - s * sh, sm = s * ch + c * sh;    // heading + w h / 2
+    const double ce = cm * ch - sm * sh, se = sm * ch + cm * sh;  // heading + w h
+    const double vm = v + (0.5 * h) * a, ve = v + h * a;           // stage speeds
+    const double k1x = v * c, k1y = v * s, kmx = vm * cm, kmy = vm * sm;
+    px = px + (h / 6.0) * ((k1x + 2.0 * (kmx + kmx)) + ve * ce);
+    py = py + (h / 6.0) * ((k1y + 2.0 * (kmy + kmy)) + ve * se);
+    theta = theta + dtheta;
+    v = v + dv;
+    c = ce;
+    s = se;
+  }
+  State y;
+  y << px, py, theta, v;
+  return y;
+}
+
 void KinematicCar::DoDerivative(const StateVector& x, const ControlVector& u,
                                 StateVector* xdot) const {
   *xdot = F(x, u);

@@ -9,6 +9,20 @@
 //   H(th, th) = -v (mu_x cos th + mu_y sin th),
 //   H(th, v) = H(v, th) = -mu_x sin th + mu_y cos th, every other entry 0.
 // theta is unbounded along a trajectory; Canonicalize() wraps it to [-pi, pi).
+//
+// Rk4Hold(x, u, T, steps): `steps` RK4 steps of T / steps under the held
+// control u, the arithmetic of Rk4StepFixed<KinematicCar>(y, u, u, T / steps)
+// (dynamics/integrator.h) but for sin and cos (issue 11; deviation from
+// calling libm at every stage: what, why, measured effect). Under a hold
+// omega and a are constant, so the stage headings are theta + omega h / 2
+// (stages 2 and 3 alike: k2 == k3 exactly) and theta + omega h: their cos
+// and sin come from the start heading's by angle addition with the rotation
+// by omega h / 2, computed once per call. Why: 2 sincos per call instead of
+// 4 per step (sincos was 44 % of a float32 controller rollout). Effect: the
+// heading and speed are bit-identical to Rk4StepFixed's; positions agree to
+// 1.8e-15 for holds of up to 0.15 s and 10 steps (the learned steering's
+// calls) and to 3.3e-10 for 15 s holds of 1500 steps, where the rotations'
+// rounding drifts (system_test; every call restarts from cos(theta)).
 #ifndef KINOPLAN_DYNAMICS_KINEMATIC_CAR_H_
 #define KINOPLAN_DYNAMICS_KINEMATIC_CAR_H_
 
@@ -42,6 +56,9 @@ class KinematicCar final : public System {
     xdot << x[kV] * std::cos(x[kTheta]), x[kV] * std::sin(x[kTheta]), u[kOmega], u[kAccel];
     return xdot;
   }
+
+  // See above; steps >= 1.
+  static State Rk4Hold(const State& x, const Control& u, double T, int steps);
 
  private:
   void DoDerivative(const StateVector& x, const ControlVector& u,

@@ -1,5 +1,6 @@
 #include <cmath>
 #include <memory>
+#include <cstdio>
 #include <random>
 #include <vector>
 
@@ -189,6 +190,36 @@ TEST(KinematicCarTest, WrapAngleIsInHalfOpenRange) {
     EXPECT_LT(w, M_PI);
     EXPECT_NEAR(std::remainder(w - a, 2 * M_PI), 0.0, 1e-12);
   }
+}
+
+// Rk4Hold is Rk4StepFixed under a held control but for sin / cos by angle
+// addition: the same states to rounding. Short holds (a control step of the
+// learned steering, up to 10 RK4 steps) and, for the drift of the
+// rotations, 15 s holds of 1500 steps.
+TEST(KinematicCarTest, Rk4HoldMatchesRk4StepFixed) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> pos(-5, 5), ang(-40, 40), spd(-2, 2), ctl(-2, 2);
+  double worst_short = 0, worst_long = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    KinematicCar::State x;
+    x << pos(rng), pos(rng), ang(rng), spd(rng);
+    KinematicCar::Control u(ctl(rng), ctl(rng));
+    if (trial < 2) u[KinematicCar::kOmega] = 0.0;  // a straight line
+    const bool is_long = trial % 4 == 3;
+    const double T = is_long ? 15.0 : 0.05 * (1 + trial % 3);
+    const int steps = is_long ? 1500 : 1 + trial % 10;
+    KinematicCar::State ref = x;
+    for (int k = 0; k < steps; ++k) ref = Rk4StepFixed<KinematicCar>(ref, u, u, T / steps);
+    const KinematicCar::State y = KinematicCar::Rk4Hold(x, u, T, steps);
+    double& worst = is_long ? worst_long : worst_short;
+    worst = std::max(worst, (y - ref).cwiseAbs().maxCoeff());
+    EXPECT_EQ(y[KinematicCar::kTheta], ref[KinematicCar::kTheta]);
+    EXPECT_EQ(y[KinematicCar::kV], ref[KinematicCar::kV]);
+  }
+  std::printf("Rk4Hold vs Rk4StepFixed: max difference %.3g (holds <= 0.15 s), %.3g (15 s)\n",
+              worst_short, worst_long);
+  EXPECT_LT(worst_short, 1e-13);
+  EXPECT_LT(worst_long, 1e-9);
 }
 
 TEST(KinematicCarTest, StraightLineAtConstantSpeed) {

@@ -143,6 +143,7 @@ cc_binary(
     deps = [
         ":car_model",
         ":mlp",
+        ":mlp_f32",
         ":trainer",
         "//dynamics:kinematic_car",
         "//steering:learned_pff_steering",

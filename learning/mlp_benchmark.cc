@@ -19,6 +19,7 @@
 #include "dynamics/kinematic_car.h"
 #include "learning/car_model.h"
 #include "learning/mlp.h"
+#include "learning/mlp_f32.h"
 #include "learning/trainer.h"
 #include "steering/learned_pff_steering.h"
 
@@ -110,31 +111,50 @@ void BM_CostToGoLoop32(benchmark::State& state) {
 }
 BENCHMARK(BM_CostToGoLoop32);
 
-// float32 for comparison: the controller's layers as Eigen float matrices.
-void BM_ControllerForwardFloat32(benchmark::State& state) {
-  const Mlp net = Net(CarControllerSizes());
-  std::vector<Eigen::MatrixXf> W;
-  std::vector<Eigen::VectorXf> b;
-  for (const MlpLayer& l : net.layers()) {
-    W.push_back(l.weight.cast<float>());
-    b.push_back(l.bias.cast<float>());
+// The float32 copies (learning/mlp_f32.h) by kernel: 0 = portable (the
+// build's baseline ISA), 1 = AVX2 + FMA (skipped on a CPU without them).
+bool PickKernel(benchmark::State& state, MlpKernel* kernel) {
+  *kernel = state.range(0) == 0 ? MlpKernel::kPortable : MlpKernel::kAvx2Fma;
+  if (*kernel == MlpKernel::kAvx2Fma && !CpuHasAvx2Fma()) {
+    state.SkipWithError("no AVX2 + FMA on this CPU");
+    return false;
   }
-  Eigen::VectorXf a(net.max_width()), z(net.max_width());
+  return true;
+}
+
+void BM_ControllerForwardF32(benchmark::State& state) {
+  MlpKernel kernel;
+  if (!PickKernel(state, &kernel)) return;
+  const Mlp net = Net(CarControllerSizes());
+  const MlpF32 fast(net, kernel);
+  MlpF32Workspace ws(fast);
+  double x[3] = {0.3, 0.3, 0.3}, y[2];
   for (auto _ : state) {
-    a.head(net.input_dim()).setConstant(0.3f);
-    Eigen::Index width = net.input_dim();
-    for (size_t l = 0; l < W.size(); ++l) {
-      z.head(W[l].rows()).noalias() = W[l] * a.head(width);
-      z.head(W[l].rows()) += b[l];
-      if (l + 1 < W.size()) z.head(W[l].rows()) = z.head(W[l].rows()).array().tanh();
-      width = W[l].rows();
-      std::swap(a, z);
-    }
-    benchmark::DoNotOptimize(a.data());
+    fast.Evaluate(x, &ws, y);
+    benchmark::DoNotOptimize(y);
+    x[0] += 1e-9;
   }
   ReportFlops(state, 2.0 * net.multiply_adds());
+  state.SetLabel(MlpKernelName(kernel));
 }
-BENCHMARK(BM_ControllerForwardFloat32);
+BENCHMARK(BM_ControllerForwardF32)->Arg(0)->Arg(1);
+
+void BM_CostToGoBatchF32(benchmark::State& state) {
+  MlpKernel kernel;
+  if (!PickKernel(state, &kernel)) return;
+  const Mlp net = Net(CarCostToGoSizes());
+  const int n = static_cast<int>(state.range(1));
+  const MlpF32 fast(net, kernel);
+  MlpF32Workspace ws(fast);
+  Eigen::MatrixXd X = Eigen::MatrixXd::Random(net.input_dim(), n), Y(net.output_dim(), n);
+  for (auto _ : state) {
+    fast.EvaluateBatch(X, &ws, Y);
+    benchmark::DoNotOptimize(Y.data());
+  }
+  ReportFlops(state, 2.0 * net.multiply_adds() * n);
+  state.SetLabel(MlpKernelName(kernel));
+}
+BENCHMARK(BM_CostToGoBatchF32)->Args({0, 32})->Args({1, 1})->Args({1, 32});
 
 // One training epoch over 20,000 samples, by thread count (results are
 // bit-identical across thread counts; this measures what threads buy).
@@ -159,6 +179,7 @@ BENCHMARK(BM_TrainEpoch)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillis
 // RK4 steps per hold) from a fixed state to a target 3 m away, with the
 // shipped models (//models:car) when present, else untrained networks of
 // the same shape (same work per step, but the rollout length differs).
+// Argument: 0 = float64 networks, 1 = float32 (the default, kernel auto).
 void BM_Rollout(benchmark::State& state) {
   absl::StatusOr<CarPffModels> models = LoadCarPffModels("models/car");
   if (!models.ok()) {
@@ -170,7 +191,10 @@ void BM_Rollout(benchmark::State& state) {
   }
   KinematicCar car;
   RunningCost cost{1.0, ControlVector::Ones(2)};
-  auto steer = LearnedPffSteering::Create(car, cost, *models);
+  LearnedPffSteeringOptions options;
+  options.inference = state.range(0) == 0 ? LearnedPffSteeringOptions::Inference::kFloat64
+                                          : LearnedPffSteeringOptions::Inference::kFloat32;
+  auto steer = LearnedPffSteering::Create(car, cost, *models, options);
   StateVector from(4);
   from << 0.0, 0.0, 0.5, 1.0;
   const Eigen::Vector2d to(-1.0, 2.8);
@@ -185,7 +209,7 @@ void BM_Rollout(benchmark::State& state) {
   const double holds = std::ceil(edge.duration / 0.05);
   ReportFlops(state, 2.0 * models->controller.multiply_adds() * holds);
 }
-BENCHMARK(BM_Rollout)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Rollout)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace kinoplan

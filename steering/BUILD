@@ -234,6 +234,7 @@ cc_library(
         "//dynamics:trajectory",
         "//learning:car_model",
         "//learning:mlp",
+        "//learning:mlp_f32",
         "//third_party:absl_status",
         "//third_party:absl_strings",
         "//third_party:eigen",

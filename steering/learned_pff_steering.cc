@@ -26,6 +26,16 @@ absl::Status LearnedPffSteeringOptions::Validate() const {
   if (!(capture_radius >= 0)) return bad("capture_radius", "must be >= 0");
   if (!(patience > 0)) return bad("patience", "must be > 0");
   if (batch_capacity < 1) return bad("batch_capacity", "must be >= 1");
+  if (inference != Inference::kFloat32 && inference != Inference::kFloat64) {
+    return bad("inference", "must be kFloat32 or kFloat64");
+  }
+  if (kernel != MlpKernel::kAuto && kernel != MlpKernel::kPortable &&
+      kernel != MlpKernel::kAvx2Fma) {
+    return bad("kernel", "must be auto, portable or avx2_fma");
+  }
+  if (kernel == MlpKernel::kAvx2Fma && !CpuHasAvx2Fma()) {
+    return bad("kernel", "avx2_fma needs a CPU with AVX2 and FMA; this one lacks them");
+  }
   return absl::OkStatus();
 }
 
@@ -59,6 +69,10 @@ LearnedPffSteering::LearnedPffSteering(const KinematicCar& car, RunningCost cost
       controller_ws_(models_.controller),
       cost_ws_(models_.cost_to_go),
       batch_ws_(models_.cost_to_go, options.batch_capacity),
+      controller_f32_(models_.controller, options.kernel),
+      cost_to_go_f32_(models_.cost_to_go, options.kernel),
+      controller_f32_ws_(controller_f32_),
+      cost_f32_ws_(cost_to_go_f32_),
       features_(CarFeatureDim(models_.features)),
       out_(2),
       batch_features_(CarFeatureDim(models_.features), options.batch_capacity),
@@ -67,7 +81,11 @@ LearnedPffSteering::LearnedPffSteering(const KinematicCar& car, RunningCost cost
 Eigen::Vector2d LearnedPffSteering::PolicyControl(const StateVector& state,
                                                   const Eigen::Vector2d& target) {
   CarFeatures(models_.features, state.data(), target, features_.data());
-  models_.controller.Evaluate(features_, &controller_ws_, out_);
+  if (options_.inference == LearnedPffSteeringOptions::Inference::kFloat32) {
+    controller_f32_.Evaluate(features_.data(), &controller_f32_ws_, out_.data());
+  } else {
+    models_.controller.Evaluate(features_, &controller_ws_, out_);
+  }
   return out_;
 }
 
@@ -94,19 +112,19 @@ StateVector LearnedPffSteering::Propagate(const StateVector& x, const ControlVec
                                           double h) const {
   // The step count of Resimulate(system, traj, max_substep_).
   const int steps = std::max(1, static_cast<int>(std::ceil(h / max_substep_ - 1e-9)));
-  // Rk4Integrate(car_, x, u, u, h, steps) on fixed-size types: the same
-  // arithmetic for a held control (u + a (u - u) == u, (u + u) / 2 == u).
-  const double dt = h / steps;
-  KinematicCar::State y = x;
-  const KinematicCar::Control uc = u;
-  for (int k = 0; k < steps; ++k) y = Rk4StepFixed<KinematicCar>(y, uc, uc, dt);
-  return y;
+  // Rk4Integrate(car_, x, u, u, h, steps) on fixed-size types, with sin and
+  // cos by angle addition (dynamics/kinematic_car.h: within 1e-12 of it).
+  return KinematicCar::Rk4Hold(x, u, h, steps);
 }
 
 double LearnedPffSteering::DoSegCostPartial(const StateVector& from, const Eigen::Vector2d& to,
                                             double* duration) {
   CarFeatures(models_.features, from.data(), to, features_.data());
-  models_.cost_to_go.Evaluate(features_, &cost_ws_, out_);
+  if (options_.inference == LearnedPffSteeringOptions::Inference::kFloat32) {
+    cost_to_go_f32_.Evaluate(features_.data(), &cost_f32_ws_, out_.data());
+  } else {
+    models_.cost_to_go.Evaluate(features_, &cost_ws_, out_);
+  }
   if (duration != nullptr) *duration = std::max(0.0, out_[1]);
   return std::max(0.0, out_[0]);
 }
@@ -122,8 +140,13 @@ void LearnedPffSteering::DoSegCostPartialBatch(const Eigen::Ref<const Eigen::Mat
       CarFeatures(models_.features, from.col(lo + i).data(), to,
                   batch_features_.col(i).data());
     }
-    models_.cost_to_go.EvaluateBatch(batch_features_.leftCols(len), &batch_ws_,
-                                     batch_out_.leftCols(len));
+    if (options_.inference == LearnedPffSteeringOptions::Inference::kFloat32) {
+      cost_to_go_f32_.EvaluateBatch(batch_features_.leftCols(len), &cost_f32_ws_,
+                                    batch_out_.leftCols(len));
+    } else {
+      models_.cost_to_go.EvaluateBatch(batch_features_.leftCols(len), &batch_ws_,
+                                       batch_out_.leftCols(len));
+    }
     costs.segment(lo, len) = batch_out_.row(0).head(len).transpose().cwiseMax(0.0);
   }
 }

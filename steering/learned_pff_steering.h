@@ -39,6 +39,17 @@
 // max(0, J) of the cost-to-go network (an estimate of the optimal cost);
 // `duration` gets its time-to-go output. The batched form evaluates the
 // network once per block of `batch_capacity` candidates.
+//
+// ## Inference (issue 11; deviation from the float64 evaluation before it)
+// What: with `inference` = kFloat32 (the default) both networks run as
+// float32 copies made at Create (learning/mlp_f32.h: AVX2 + FMA chosen at
+// run time when the CPU has them, so the portable default build gets them
+// too); kFloat64 keeps Mlp::Evaluate, bit for bit the steering before.
+// Why: the controller pass is most of a rollout and the cost-to-go most of
+// the rest of the car's planning time.
+// Effect (shipped models): network outputs within 6e-6 of their std
+// (learning/mlp_f32_test); see the README's Performance section for the
+// speed, eval_controller and the car plans.
 #ifndef KINOPLAN_STEERING_LEARNED_PFF_STEERING_H_
 #define KINOPLAN_STEERING_LEARNED_PFF_STEERING_H_
 
@@ -53,6 +64,7 @@
 #include "dynamics/running_cost.h"
 #include "learning/car_model.h"
 #include "learning/mlp.h"
+#include "learning/mlp_f32.h"
 #include "steering/steering.h"
 
 namespace kinoplan {
@@ -65,6 +77,11 @@ struct LearnedPffSteeringOptions {
   double patience = 8.0;        // stop after this long without a new least error [s]
   bool refine_end = true;       // cut the last interval at the time of least error
   int batch_capacity = 64;      // candidates per batched cost-to-go product
+  // Network arithmetic (see "Inference" above): float32 copies of both
+  // networks (learning/mlp_f32.h), or the stored float64 models as they are.
+  enum class Inference { kFloat64, kFloat32 };
+  Inference inference = Inference::kFloat32;
+  MlpKernel kernel = MlpKernel::kAuto;  // the float32 kernel; kAvx2Fma needs the CPU's support
 
   absl::Status Validate() const;
 };
@@ -113,6 +130,9 @@ class LearnedPffSteering final : public Steering {
   MlpWorkspace controller_ws_;
   MlpWorkspace cost_ws_;
   MlpBatchWorkspace batch_ws_;
+  // The float32 copies (Inference::kFloat32) and their scratch.
+  MlpF32 controller_f32_, cost_to_go_f32_;
+  MlpF32Workspace controller_f32_ws_, cost_f32_ws_;
   Eigen::VectorXd features_, out_;
   Eigen::MatrixXd batch_features_, batch_out_;
   std::vector<double> knot_t_;          // rollout knots: times,
