@@ -38,6 +38,11 @@ struct Trajectory {
     x.clear();
     u.clear();
   }
+  void reserve(int samples) {
+    t.reserve(samples);
+    x.reserve(samples);
+    u.reserve(samples);
+  }
   void Append(double time, const StateVector& state, const ControlVector& control) {
     t.push_back(time);
     x.push_back(state);

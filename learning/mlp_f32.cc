@@ -22,50 +22,74 @@
 namespace kinoplan {
 namespace {
 
-// 8 floats, may_alias: MlpF32Block storage is read and written through it.
-typedef float Vec __attribute__((vector_size(32), may_alias, aligned(32)));
-constexpr int kLanes = 8;
+// The kernels' vectors, may_alias: MlpF32Block storage (8 floats) is read
+// and written through them. The AVX2 kernel uses 8-float vectors, one per
+// block; the portable one 4-float vectors, two per block (the baseline
+// x86-64 ISA, SSE2, has 4-float registers: GCC lowers compares and min/max
+// of 8-float vectors there to scalar code).
+typedef float Vec8 __attribute__((vector_size(32), may_alias, aligned(32)));
+typedef float Vec4 __attribute__((vector_size(16), may_alias, aligned(16)));
+constexpr int kLanes = 8;  // floats per MlpF32Block
 
-KINOPLAN_F32_INLINE Vec Splat(float x) { return Vec{} + x; }
+template <class V>
+KINOPLAN_F32_INLINE V Splat(float x) {
+  return V{} + x;
+}
 
 // Eigen's generic_fast_tanh_float (Eigen/src/Core/MathFunctionsImpl.h,
 // MPL2): p(x) / q(x), clamped to the range where it stays below 1 in float
 // arithmetic without FMA (the clamp Eigen uses when it has no FMA; also safe
 // with FMA); |x| < 4e-4 returns x.
-KINOPLAN_F32_INLINE Vec Tanh(const Vec& a) {
-  const Vec c = Splat(7.90531110763549805f);
-  Vec x = a > c ? c : a;
+template <class V>
+KINOPLAN_F32_INLINE V Tanh(const V& a) {
+  const V c = Splat<V>(7.90531110763549805f);
+  V x = a > c ? c : a;
   x = x < -c ? -c : x;
-  const Vec abs_a = a < Splat(0.0f) ? -a : a;
-  const Vec x2 = x * x;
-  Vec p = x2 * Splat(-2.76076847742355e-16f) + Splat(2.00018790482477e-13f);
-  p = x2 * p + Splat(-8.60467152213735e-11f);
-  p = x2 * p + Splat(5.12229709037114e-08f);
-  p = x2 * p + Splat(1.48572235717979e-05f);
-  p = x2 * p + Splat(6.37261928875436e-04f);
-  p = x2 * p + Splat(4.89352455891786e-03f);
+  const V abs_a = a < Splat<V>(0.0f) ? -a : a;
+  const V x2 = x * x;
+  V p = x2 * Splat<V>(-2.76076847742355e-16f) + Splat<V>(2.00018790482477e-13f);
+  p = x2 * p + Splat<V>(-8.60467152213735e-11f);
+  p = x2 * p + Splat<V>(5.12229709037114e-08f);
+  p = x2 * p + Splat<V>(1.48572235717979e-05f);
+  p = x2 * p + Splat<V>(6.37261928875436e-04f);
+  p = x2 * p + Splat<V>(4.89352455891786e-03f);
   p = x * p;
-  Vec q = x2 * Splat(1.19825839466702e-06f) + Splat(1.18534705686654e-04f);
-  q = x2 * q + Splat(2.26843463243900e-03f);
-  q = x2 * q + Splat(4.89352518554385e-03f);
-  const Vec r = p / q;
-  return abs_a < Splat(4e-4f) ? a : r;
+  V q = x2 * Splat<V>(1.19825839466702e-06f) + Splat<V>(1.18534705686654e-04f);
+  q = x2 * q + Splat<V>(2.26843463243900e-03f);
+  q = x2 * q + Splat<V>(4.89352518554385e-03f);
+  const V r = p / q;
+  return abs_a < Splat<V>(4e-4f) ? a : r;
 }
 
-KINOPLAN_F32_INLINE Vec Relu(const Vec& a) { return a > Splat(0.0f) ? a : Splat(0.0f); }
+template <class V>
+KINOPLAN_F32_INLINE V Relu(const V& a) {
+  return a > Splat<V>(0.0f) ? a : Splat<V>(0.0f);
+}
 
-// out[v0 .. v0 + B) = bias + W x for B whole vectors of outputs: B
-// independent accumulator chains (B = 8 covers FMA latency x throughput).
-template <int B>
-KINOPLAN_F32_INLINE void Block(const MlpF32::Layer& layer, int v0, const float* x, Vec* out) {
-  const int vecs = layer.vecs_out;
-  const Vec* w = reinterpret_cast<const Vec*>(layer.weight.data()) + v0;
-  const Vec* bias = reinterpret_cast<const Vec*>(layer.bias.data());
-  Vec acc[B];
+// A layer seen as vectors V: `vecs` of them per input (its stride), the
+// weights and the bias.
+template <class V>
+struct LayerView {
+  explicit LayerView(const MlpF32::Layer& layer)
+      : vecs(layer.vecs_out * static_cast<int>(kLanes * sizeof(float) / sizeof(V))),
+        n_in(layer.n_in),
+        weight(reinterpret_cast<const V*>(layer.weight.data())),
+        bias(reinterpret_cast<const V*>(layer.bias.data())) {}
+  int vecs, n_in;
+  const V* weight;
+  const V* bias;
+};
+
+// out[v0 .. v0 + B) = bias + W x for B vectors of outputs: B independent
+// accumulator chains (B = 8 covers FMA latency x throughput).
+template <class V, int B>
+KINOPLAN_F32_INLINE void Block(const LayerView<V>& layer, int v0, const float* x, V* out) {
+  const V* w = layer.weight + v0;
+  V acc[B];
 #pragma GCC unroll 8
-  for (int b = 0; b < B; ++b) acc[b] = bias[v0 + b];
-  for (int j = 0; j < layer.n_in; ++j, w += vecs) {
-    const Vec xj = Splat(x[j]);
+  for (int b = 0; b < B; ++b) acc[b] = layer.bias[v0 + b];
+  for (int j = 0; j < layer.n_in; ++j, w += layer.vecs) {
+    const V xj = Splat<V>(x[j]);
 #pragma GCC unroll 8
     for (int b = 0; b < B; ++b) acc[b] += w[b] * xj;
   }
@@ -75,34 +99,40 @@ KINOPLAN_F32_INLINE void Block(const MlpF32::Layer& layer, int v0, const float* 
 
 // One vector of outputs, the inputs split over 4 chains (a narrow output
 // layer would otherwise be one chain of n_in dependent FMAs).
-KINOPLAN_F32_INLINE void Single(const MlpF32::Layer& layer, int v, const float* x, Vec* out) {
-  const int vecs = layer.vecs_out;
-  const Vec* w = reinterpret_cast<const Vec*>(layer.weight.data()) + v;
-  Vec acc0 = reinterpret_cast<const Vec*>(layer.bias.data())[v], acc1 = Splat(0.0f), acc2 = Splat(0.0f), acc3 = Splat(0.0f);
+template <class V>
+KINOPLAN_F32_INLINE void Single(const LayerView<V>& layer, int v, const float* x, V* out) {
+  const int vecs = layer.vecs;
+  const V* w = layer.weight + v;
+  V acc0 = layer.bias[v], acc1 = Splat<V>(0.0f), acc2 = Splat<V>(0.0f), acc3 = Splat<V>(0.0f);
   int j = 0;
   for (; j + 4 <= layer.n_in; j += 4, w += 4 * vecs) {
-    acc0 += w[0] * Splat(x[j]);
-    acc1 += w[vecs] * Splat(x[j + 1]);
-    acc2 += w[2 * vecs] * Splat(x[j + 2]);
-    acc3 += w[3 * vecs] * Splat(x[j + 3]);
+    acc0 += w[0] * Splat<V>(x[j]);
+    acc1 += w[vecs] * Splat<V>(x[j + 1]);
+    acc2 += w[2 * vecs] * Splat<V>(x[j + 2]);
+    acc3 += w[3 * vecs] * Splat<V>(x[j + 3]);
   }
-  for (; j < layer.n_in; ++j, w += vecs) acc0 += w[0] * Splat(x[j]);
+  for (; j < layer.n_in; ++j, w += vecs) acc0 += w[0] * Splat<V>(x[j]);
   out[v] = (acc0 + acc1) + (acc2 + acc3);
 }
 
+// The forward pass on vectors V, kBlock of them per pass over the inputs
+// (8 accumulators: half the 16 registers of both ISAs). Both kernels add
+// the same products in the same order; they differ only in FMA rounding.
+template <class V, int kBlock>
 KINOPLAN_F32_INLINE void ForwardBody(const std::vector<MlpF32::Layer>& layers,
                                      MlpF32Block* a, MlpF32Block* b, const float** result) {
-  Vec* in = reinterpret_cast<Vec*>(a);
-  Vec* out = reinterpret_cast<Vec*>(b);
-  for (const MlpF32::Layer& layer : layers) {
+  V* in = reinterpret_cast<V*>(a);
+  V* out = reinterpret_cast<V*>(b);
+  for (const MlpF32::Layer& l : layers) {
+    const LayerView<V> layer(l);
     const float* x = reinterpret_cast<const float*>(in);
     int v = 0;
-    for (; v + 8 <= layer.vecs_out; v += 8) Block<8>(layer, v, x, out);
-    for (; v < layer.vecs_out; ++v) Single(layer, v, x, out);
-    if (layer.activation == Activation::kTanh) {
-      for (int i = 0; i < layer.vecs_out; ++i) out[i] = Tanh(out[i]);
-    } else if (layer.activation == Activation::kRelu) {
-      for (int i = 0; i < layer.vecs_out; ++i) out[i] = Relu(out[i]);
+    for (; v + kBlock <= layer.vecs; v += kBlock) Block<V, kBlock>(layer, v, x, out);
+    for (; v < layer.vecs; ++v) Single<V>(layer, v, x, out);
+    if (l.activation == Activation::kTanh) {
+      for (int i = 0; i < layer.vecs; ++i) out[i] = Tanh<V>(out[i]);
+    } else if (l.activation == Activation::kRelu) {
+      for (int i = 0; i < layer.vecs; ++i) out[i] = Relu<V>(out[i]);
     }
     std::swap(in, out);
   }
@@ -111,14 +141,14 @@ KINOPLAN_F32_INLINE void ForwardBody(const std::vector<MlpF32::Layer>& layers,
 
 void ForwardPortable(const std::vector<MlpF32::Layer>& layers, MlpF32Block* a,
                      MlpF32Block* b, const float** result) {
-  ForwardBody(layers, a, b, result);
+  ForwardBody<Vec4, 8>(layers, a, b, result);
 }
 
 #if KINOPLAN_MLP_F32_X86
 __attribute__((target("avx2,fma"))) void ForwardAvx2Fma(
     const std::vector<MlpF32::Layer>& layers, MlpF32Block* a, MlpF32Block* b,
     const float** result) {
-  ForwardBody(layers, a, b, result);
+  ForwardBody<Vec8, 8>(layers, a, b, result);
 }
 #endif
 

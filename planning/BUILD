@@ -340,12 +340,17 @@ cc_binary(
     name = "planner_benchmark",
     testonly = True,
     srcs = ["planner_benchmark.cc"],
-    data = ["//data:scenarios"],
+    data = [
+        "//data:scenarios",
+        "//models:car",
+    ],
     deps = [
         ":fmt_pff",
         ":fmt_star",
         ":kino_rrt_star",
+        ":planner_registry",
         ":setup",
+        "//learning:car_model",
         "//third_party:benchmark_main",
     ],
 )

@@ -1,15 +1,22 @@
 // kinoplan's FMT*PFF (fmt_pff, one batch), the paper's (fmt_pff_paper),
 // kinodynamic FMT* and Kino-RRT* on di_forest at fixed sample counts: wall time per Solve and the share of it in SegCost, steering,
-// neighbour search and edge (collision) checks.
+// neighbour search and edge (collision) checks. The car (BM_Car*): both
+// FMT*PFF variants on car_forest with the shipped models (//models:car),
+// built by the planner registry as `plan --refine=false` builds them, with
+// the mean time per rollout (steer_us) and per cost-to-go (segcost_ns).
 //
 //   bazel run --config=bench //planning:planner_benchmark
+//   bazel run //planning:planner_benchmark -- --benchmark_filter=Car   # the default build
+#include <algorithm>
 #include <memory>
 #include <string>
 
 #include "benchmark/benchmark.h"
 #include "planning/fmt_pff.h"
 #include "planning/fmt_star.h"
+#include "learning/car_model.h"
 #include "planning/kino_rrt_star.h"
+#include "planning/planner_registry.h"
 #include "planning/setup.h"
 
 namespace kinoplan {
@@ -21,6 +28,15 @@ const PlanningSetup& Forest() {
   return *p;
 }
 
+const PlanningSetup& CarForest() {
+  static const PlanningSetup* p = [] {
+    SetupOptions o;
+    o.model_dir = FindShippedCarModels().value();
+    return LoadPlanningSetup("data/scenarios/car_forest.json", o).value().release();
+  }();
+  return *p;
+}
+
 // Shares of the wall time summed over all iterations (one run alone is at
 // the mercy of preemption on a loaded machine).
 void Report(benchmark::State& state, const PlannerStats& s, double cost, double solved) {
@@ -29,17 +45,24 @@ void Report(benchmark::State& state, const PlannerStats& s, double cost, double 
   state.counters["steer_%"] = 100 * s.steer_s / total;
   state.counters["neighbor_%"] = 100 * s.neighbor_s / total;
   state.counters["collision_%"] = 100 * s.collision_s / total;
-  state.counters["segcost_evals"] = s.segcost_evaluations;
-  state.counters["steer_calls"] = s.steer_calls;
+  const double runs = std::max<double>(1, state.iterations());
+  state.counters["segcost_evals"] = s.segcost_evaluations / runs;
+  state.counters["steer_calls"] = s.steer_calls / runs;
+  state.counters["steer_us"] = s.steer_calls > 0 ? 1e6 * s.steer_s / s.steer_calls : 0;
+  state.counters["segcost_ns"] =
+      s.segcost_evaluations > 0 ? 1e9 * s.segcost_s / s.segcost_evaluations : 0;
   state.counters["cost"] = cost;
   state.counters["solved"] = solved;
 }
 
-void Run(benchmark::State& state, Planner& planner) {
+void Run(benchmark::State& state, Planner& planner, const PlanningSetup& setup = Forest()) {
   PlannerStats sum, last;
   double cost = 0, solved = 0;
+  int64_t steer_calls = 0, segcost_evaluations = 0;
   for (auto _ : state) {
-    PlannerResult r = planner.Solve(Forest().problem(), Termination{});
+    PlannerResult r = planner.Solve(setup.problem(), Termination{});
+    steer_calls += r.stats.steer_calls;
+    segcost_evaluations += r.stats.segcost_evaluations;
     last = r.stats;
     sum.total_s += r.stats.total_s;
     sum.segcost_s += r.stats.segcost_s;
@@ -55,6 +78,8 @@ void Run(benchmark::State& state, Planner& planner) {
   last.steer_s = sum.steer_s;
   last.neighbor_s = sum.neighbor_s;
   last.collision_s = sum.collision_s;
+  last.steer_calls = steer_calls;  // totals, for the per-call means
+  last.segcost_evaluations = segcost_evaluations;
   Report(state, last, cost, solved);
 }
 
@@ -85,6 +110,19 @@ void BM_KinoRrtStar(benchmark::State& state) {
   KinoRrtStar planner(o);
   Run(state, planner);
 }
+
+// The car on car_forest, planner by registry name (fmt_pff: no refinement,
+// as `plan --refine=false`).
+void BM_Car(benchmark::State& state, const char* planner_name) {
+  PlannerConfig c;
+  c.samples = static_cast<int>(state.range(0));
+  std::unique_ptr<Planner> planner = MakePlanner(planner_name, c).value();
+  Run(state, *planner, CarForest());
+}
+BENCHMARK_CAPTURE(BM_Car, fmt_pff_paper, "fmt_pff_paper")
+    ->Arg(1000)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Car, fmt_pff, "fmt_pff")->Arg(1000)->Unit(benchmark::kMillisecond);
 
 BENCHMARK(BM_FmtPff)->Arg(500)->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FmtPffPaper)->Arg(500)->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond);
