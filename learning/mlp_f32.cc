@@ -73,15 +73,24 @@ struct LayerView {
   explicit LayerView(const MlpF32::Layer& layer)
       : vecs(layer.vecs_out * static_cast<int>(kLanes * sizeof(float) / sizeof(V))),
         n_in(layer.n_in),
+        activation(layer.activation),
         weight(reinterpret_cast<const V*>(layer.weight.data())),
         bias(reinterpret_cast<const V*>(layer.bias.data())) {}
   int vecs, n_in;
+  Activation activation;
   const V* weight;
   const V* bias;
 };
 
-// out[v0 .. v0 + B) = bias + W x for B vectors of outputs: B independent
-// accumulator chains (B = 8 covers FMA latency x throughput).
+// out[v0 .. v0 + B) = sigma(bias + W x) for B vectors of outputs: B
+// independent accumulator chains (B = 8 covers FMA latency x throughput).
+template <class V>
+KINOPLAN_F32_INLINE V Activate(Activation activation, const V& z) {
+  if (activation == Activation::kTanh) return Tanh<V>(z);
+  if (activation == Activation::kRelu) return Relu<V>(z);
+  return z;
+}
+
 template <class V, int B>
 KINOPLAN_F32_INLINE void Block(const LayerView<V>& layer, int v0, const float* x, V* out) {
   const V* w = layer.weight + v0;
@@ -94,7 +103,7 @@ KINOPLAN_F32_INLINE void Block(const LayerView<V>& layer, int v0, const float* x
     for (int b = 0; b < B; ++b) acc[b] += w[b] * xj;
   }
 #pragma GCC unroll 8
-  for (int b = 0; b < B; ++b) out[v0 + b] = acc[b];
+  for (int b = 0; b < B; ++b) out[v0 + b] = Activate<V>(layer.activation, acc[b]);
 }
 
 // One vector of outputs, the inputs split over 4 chains (a narrow output
@@ -112,7 +121,7 @@ KINOPLAN_F32_INLINE void Single(const LayerView<V>& layer, int v, const float* x
     acc3 += w[3 * vecs] * Splat<V>(x[j + 3]);
   }
   for (; j < layer.n_in; ++j, w += vecs) acc0 += w[0] * Splat<V>(x[j]);
-  out[v] = (acc0 + acc1) + (acc2 + acc3);
+  out[v] = Activate<V>(layer.activation, (acc0 + acc1) + (acc2 + acc3));
 }
 
 // The forward pass on vectors V, kBlock of them per pass over the inputs
@@ -129,11 +138,6 @@ KINOPLAN_F32_INLINE void ForwardBody(const std::vector<MlpF32::Layer>& layers,
     int v = 0;
     for (; v + kBlock <= layer.vecs; v += kBlock) Block<V, kBlock>(layer, v, x, out);
     for (; v < layer.vecs; ++v) Single<V>(layer, v, x, out);
-    if (l.activation == Activation::kTanh) {
-      for (int i = 0; i < layer.vecs; ++i) out[i] = Tanh<V>(out[i]);
-    } else if (l.activation == Activation::kRelu) {
-      for (int i = 0; i < layer.vecs; ++i) out[i] = Relu<V>(out[i]);
-    }
     std::swap(in, out);
   }
   *result = reinterpret_cast<const float*>(in);

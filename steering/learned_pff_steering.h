@@ -48,8 +48,19 @@
 // Why: the controller pass is most of a rollout and the cost-to-go most of
 // the rest of the car's planning time.
 // Effect (shipped models): network outputs within 6e-6 of their std
-// (learning/mlp_f32_test); see the README's Performance section for the
-// speed, eval_controller and the car plans.
+// (learning/mlp_f32_test); 300 rollouts over the training ranges (both
+// kernels) keep their sample counts, costs within 3.1e-7 (relative), end
+// states within 8.9e-7, cost-to-go within 1.8e-6 (relative) of float64
+// (Float32RolloutsMatchFloat64); eval_controller (1000 starts) unchanged:
+// 100 % within 0.3, median cost ratio 1.00018 (1.00018 before); the car
+// plans' costs change by <= 1e-7 relative (/work/baseline runs, README).
+// Speed (default build, CPU time): controller pass 3.2 -> 0.39 us, a
+// 2.6 s rollout 194 -> 35 us with Rk4Hold (below), BM_Car fmt_pff_paper
+// 1000 samples -> 32 ms (learning/mlp_benchmark, planning/planner_benchmark).
+//
+// The rollout integrates each hold with KinematicCar::Rk4Hold: the same RK4
+// steps as Rk4Integrate, sin and cos by angle addition (deviation: positions
+// within 1.8e-15 of Rk4StepFixed per hold; dynamics/kinematic_car.h).
 #ifndef KINOPLAN_STEERING_LEARNED_PFF_STEERING_H_
 #define KINOPLAN_STEERING_LEARNED_PFF_STEERING_H_
 

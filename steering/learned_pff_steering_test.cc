@@ -1,6 +1,9 @@
 #include "steering/learned_pff_steering.h"
 
 #include <cmath>
+#include <cstdio>
+#include <memory>
+#include <vector>
 #include <random>
 
 #include "dynamics/kinematic_car.h"
@@ -181,13 +184,17 @@ TEST(LearnedSteeringTest, RefusesModelsThatDoNotFit) {
   EXPECT_FALSE(LearnedPffSteering::Create(car, Cost(), RandomModels(7, 1.0), bad).ok());
 }
 
+absl::StatusOr<CarPffModels> ShippedModels() {
+  absl::StatusOr<std::string> dir = FindShippedCarModels();
+  if (!dir.ok()) return dir.status();
+  return LoadCarPffModels(*dir);
+}
+
 // The shipped models (//models:car): from states across the training ranges
 // the rollout ends within the goal tolerance, its cost close to the
 // cost-to-go network's estimate, and the trajectory is still exact.
 TEST(LearnedSteeringTest, ShippedModelsReachTheirTargets) {
-  absl::StatusOr<std::string> dir = FindShippedCarModels();
-  ASSERT_TRUE(dir.ok()) << dir.status();
-  absl::StatusOr<CarPffModels> models = LoadCarPffModels(*dir);
+  absl::StatusOr<CarPffModels> models = ShippedModels();
   ASSERT_TRUE(models.ok()) << models.status();
   KinematicCar car;
   RunningCost cost{1.0, ControlVector::Ones(2)};
@@ -208,6 +215,69 @@ TEST(LearnedSteeringTest, ShippedModelsReachTheirTargets) {
     EXPECT_LT((xs.back() - edge.end_state).cwiseAbs().maxCoeff(), 1e-9);
   }
   EXPECT_GE(within, 49);
+}
+
+// Float32 inference (the default) against the stored float64 networks, and
+// the two float32 kernels against each other, on rollouts of the shipped
+// models from 300 starts over the training ranges: the same decisions
+// (knot count) and nearly the same edges. The bounds are the measured
+// worst cases (printed) with a margin.
+TEST(LearnedSteeringTest, Float32RolloutsMatchFloat64) {
+  absl::StatusOr<CarPffModels> models = ShippedModels();
+  ASSERT_TRUE(models.ok()) << models.status();
+  KinematicCar car;
+  RunningCost cost{1.0, ControlVector::Ones(2)};
+  using Inference = LearnedPffSteeringOptions::Inference;
+  const auto make = [&](Inference inference, MlpKernel kernel) {
+    LearnedPffSteeringOptions o;
+    o.inference = inference;
+    o.kernel = kernel;
+    return LearnedPffSteering::Create(car, cost, *models, o).value();
+  };
+  auto f64 = make(Inference::kFloat64, MlpKernel::kAuto);
+  std::vector<std::unique_ptr<LearnedPffSteering>> f32;
+  f32.push_back(make(Inference::kFloat32, MlpKernel::kPortable));
+  if (CpuHasAvx2Fma()) f32.push_back(make(Inference::kFloat32, MlpKernel::kAvx2Fma));
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> pos(-4, 4), th(-M_PI, M_PI), v(-2, 2);
+  double worst_cost = 0, worst_end = 0, worst_j = 0;
+  int same_knots = 0, trials = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const StateVector from = State(pos(rng), pos(rng), th(rng), v(rng));
+    const Eigen::Vector2d to(0, 0);
+    Edge ref;
+    ASSERT_TRUE(f64->SteerPartial(from, to, &ref));
+    const double j_ref = f64->SegCostPartial(from, to);
+    for (auto& s : f32) {
+      Edge e;
+      ASSERT_TRUE(s->SteerPartial(from, to, &e));
+      ++trials;
+      same_knots += e.trajectory.size() == ref.trajectory.size();
+      worst_cost = std::max(worst_cost, std::abs(e.cost - ref.cost) / ref.cost);
+      worst_end = std::max(worst_end, (e.end_state - ref.end_state).cwiseAbs().maxCoeff());
+      worst_j = std::max(worst_j, std::abs(s->SegCostPartial(from, to) - j_ref) / j_ref);
+      EXPECT_LE(e.end_error, std::max(0.3, ref.end_error + 1e-3)) << trial;
+    }
+  }
+  std::printf("float32 vs float64, %d rollouts: same sample count in %d, cost rel. %.3g, "
+              "end state %.3g, cost-to-go rel. %.3g\n",
+              trials, same_knots, worst_cost, worst_end, worst_j);
+  EXPECT_GE(same_knots, trials - trials / 100);
+  EXPECT_LT(worst_cost, 1e-5);  // measured 3.1e-7
+  EXPECT_LT(worst_end, 1e-4);   // measured 8.9e-7
+  EXPECT_LT(worst_j, 2e-5);     // measured 1.8e-6
+}
+
+TEST(LearnedSteeringTest, OptionsRefuseAnUnknownInferenceOrKernel) {
+  LearnedPffSteeringOptions o;
+  EXPECT_TRUE(o.Validate().ok());
+  o.inference = static_cast<LearnedPffSteeringOptions::Inference>(7);
+  EXPECT_NE(o.Validate().message().find("inference"), std::string::npos) << o.Validate();
+  o = {};
+  o.kernel = static_cast<MlpKernel>(9);
+  EXPECT_NE(o.Validate().message().find("kernel"), std::string::npos) << o.Validate();
+  o.kernel = MlpKernel::kAvx2Fma;
+  EXPECT_EQ(o.Validate().ok(), CpuHasAvx2Fma()) << o.Validate();
 }
 
 }  // namespace
