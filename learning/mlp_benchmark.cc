@@ -8,7 +8,9 @@
 // layers; activations, normalisation and bias adds not counted) and its
 // share of one core's peak: 16 double FLOP/cycle (AVX2/AVX-512 on this AMD
 // EPYC executes two 4-wide double FMAs per cycle) x the clock read from
-// /proc/cpuinfo ("cpu MHz").
+// /proc/cpuinfo ("cpu MHz"). The *F32 benchmarks (learning/mlp_f32.h) report
+// against the same double peak: float32's is twice it, so their peak_share
+// can reach 2.
 #include <fstream>
 #include <random>
 #include <string>
