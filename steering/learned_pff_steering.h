@@ -54,9 +54,11 @@
 // (Float32RolloutsMatchFloat64); eval_controller (1000 starts) unchanged:
 // 100 % within 0.3, median cost ratio 1.00018 (1.00018 before); the car
 // plans' costs change by <= 1e-7 relative (/work/baseline runs, README).
-// Speed (default build, CPU time): controller pass 3.2 -> 0.39 us, a
-// 2.6 s rollout 194 -> 35 us with Rk4Hold (below), BM_Car fmt_pff_paper
-// 1000 samples -> 32 ms (learning/mlp_benchmark, planning/planner_benchmark).
+// Speed (default build, CPU-time medians of 5, one core, load 4-6,
+// 2026-12-15): controller pass 2.23 -> 0.31 us (portable kernel 0.80 us), a
+// 2.6 s rollout 153 -> 34 us with Rk4Hold (below), car_forest
+// fmt_pff_paper at 1000 samples 112 -> 26.6 ms (learning/mlp_benchmark,
+// planning/planner_benchmark BM_Car).
 //
 // The rollout integrates each hold with KinematicCar::Rk4Hold: the same RK4
 // steps as Rk4Integrate, sin and cos by angle addition (deviation: positions
