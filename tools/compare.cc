@@ -448,6 +448,7 @@ int CompareMain(int argc, char** argv) {
         }
       }
     }
+  }
   for (Job& job : jobs) {
     series.push_back(std::move(job.plain));
     if (job.refine_this) series.push_back(std::move(job.refined));
