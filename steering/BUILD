@@ -20,7 +20,10 @@ cc_library(
     name = "double_integrator_free_time",
     srcs = ["double_integrator_free_time.cc"],
     hdrs = ["double_integrator_free_time.h"],
-    deps = ["//base:check"],
+    deps = [
+        "//base:check",
+        "//third_party:absl_base",
+    ],
 )
 
 # A linear-control double-integrator arc: u(t), x(t), sampling.
@@ -54,7 +57,9 @@ cc_library(
     deps = [
         ":double_integrator_arc",
         ":double_integrator_free_time",
+        "//base:check",
         "//dynamics:double_integrator",
+        "//third_party:absl_base",
         "//third_party:eigen",
     ],
 )

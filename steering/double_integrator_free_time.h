@@ -3,6 +3,7 @@
 //
 //   di::FreeTimeCandidates c = di::FreeTimeLocalMinima(w, k1, k2, k3);
 //   for (int i = 0; i < c.count; ++i) J = min(J, exact_cost_at(c.time[i]));
+//   di::FreeTimeLocalMinimaBatch(w, k1s, k2s, k3s, absl::MakeSpan(cands));  // n at once
 //
 // Both closed forms have, for a fixed arrival time T > 0, the cost
 //
@@ -47,6 +48,8 @@
 #ifndef KINOPLAN_STEERING_DOUBLE_INTEGRATOR_FREE_TIME_H_
 #define KINOPLAN_STEERING_DOUBLE_INTEGRATOR_FREE_TIME_H_
 
+#include "absl/types/span.h"
+
 namespace kinoplan::di {
 
 // The closed forms solve a rescaled problem when max(k1, |k2|, k3) exceeds
@@ -63,6 +66,16 @@ struct FreeTimeCandidates {
 // Requires w > 0, k1 >= 0, k3 >= 0, all finite (checked). When k2 = k3 = 0
 // the single minimiser is sqrt(k1 / w) (0 when k1 = 0 as well: J = w T).
 FreeTimeCandidates FreeTimeLocalMinima(double w, double k1, double k2, double k3);
+
+// out[i] = FreeTimeLocalMinima(w, k1[i], k2[i], k3[i]) for every i, bit for
+// bit, four problems at a time in SIMD lanes (same operations in the same
+// order per lane, a finished lane masked while the others iterate; the rare
+// paths, e.g. a first guess left of f's minimum, through the scalar
+// function). All four spans have the same size (checked). For the planners'
+// candidate sets: FMT*'s parent search ranks 10-50 candidates per target.
+void FreeTimeLocalMinimaBatch(double w, absl::Span<const double> k1,
+                              absl::Span<const double> k2, absl::Span<const double> k3,
+                              absl::Span<FreeTimeCandidates> out);
 
 }  // namespace kinoplan::di
 

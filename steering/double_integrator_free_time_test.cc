@@ -1,8 +1,11 @@
 #include "steering/double_integrator_free_time.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
+#include <vector>
 
 #include "gtest/gtest.h"
 
@@ -104,6 +107,63 @@ TEST(FreeTimeTest, ScaleFree) {
         FreeTimeLocalMinima(w, s * s * k1, s * s * s * k2, s * s * s * s * k3);
     ASSERT_EQ(c.count, base.count);
     for (int j = 0; j < c.count; ++j) EXPECT_NEAR(c.time[j], s * base.time[j], 1e-13 * s);
+  }
+}
+
+// FreeTimeLocalMinimaBatch equals FreeTimeLocalMinima bit for bit: three
+// well-separated and nearly double roots, one root, k2 = k3 = 0, k2 = 0,
+// huge and tiny scales, every length across the lane width.
+TEST(FreeTimeTest, BatchEqualsScalarBitForBit) {
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(0.1, 10.0), sign(-1.0, 1.0);
+  std::uniform_int_distribution<int> kind(0, 5);
+  for (int trial = 0; trial < 3000; ++trial) {
+    const int n = trial % 23;
+    const double w = std::exp(u(rng) - 5.0);
+    std::vector<double> k1(n), k2(n), k3(n);
+    for (int i = 0; i < n; ++i) {
+      switch (kind(rng)) {
+        case 0: {  // three roots, possibly nearly double
+          double r[3] = {u(rng), u(rng), u(rng)};
+          std::sort(r, r + 3);
+          if (i % 2 == 0) r[1] = r[0] * (1 + 1e-7);
+          ThreeRootCoefficients(w, r[0], r[1], r[2], &k1[i], &k2[i], &k3[i]);
+          break;
+        }
+        case 1:  // k2 = k3 = 0
+          k1[i] = u(rng);
+          k2[i] = k3[i] = 0.0;
+          break;
+        case 2:  // k2 = 0
+          k1[i] = u(rng);
+          k2[i] = 0.0;
+          k3[i] = u(rng);
+          break;
+        case 3: {  // huge or tiny
+          const double s = std::pow(10.0, 40.0 * sign(rng));
+          k1[i] = s * u(rng);
+          k2[i] = s * sign(rng);
+          k3[i] = s * u(rng);
+          break;
+        }
+        default:
+          k1[i] = u(rng) * u(rng);
+          k2[i] = 10.0 * sign(rng);
+          k3[i] = u(rng);
+          break;
+      }
+    }
+    std::vector<FreeTimeCandidates> batch(n);
+    FreeTimeLocalMinimaBatch(w, k1, k2, k3, absl::MakeSpan(batch));
+    for (int i = 0; i < n; ++i) {
+      const FreeTimeCandidates c = FreeTimeLocalMinima(w, k1[i], k2[i], k3[i]);
+      ASSERT_EQ(batch[i].count, c.count) << i;
+      for (int j = 0; j < c.count; ++j) {
+        ASSERT_EQ(std::memcmp(&batch[i].time[j], &c.time[j], sizeof(double)), 0)
+            << "lane " << i << " w=" << w << " k1=" << k1[i] << " k2=" << k2[i]
+            << " k3=" << k3[i] << ": " << batch[i].time[j] << " vs " << c.time[j];
+      }
+    }
   }
 }
 

@@ -7,6 +7,7 @@
 //   double T;
 //   double J = di::PffCost<2>(x0, p1, r, w, &T);   // cost only: no allocation
 //   di::Arc<2> arc = di::SolvePff<2>(x0, p1, r, w);  // arc.to: the chosen end state
+//   di::PffCostBatch<2>(states, p1, r, w, costs);    // columns of states, bit for bit
 //
 // Problem: as in double_integrator_tpbvp.h, but only the positions of the
 // first K axes are fixed at T (p_i(T) = p1_i, i < K); the velocities, the
@@ -45,6 +46,8 @@
 
 #include <Eigen/Core>
 
+#include "absl/types/span.h"
+#include "base/check.h"
 #include "dynamics/double_integrator.h"
 #include "steering/double_integrator_arc.h"
 #include "steering/double_integrator_free_time.h"
@@ -67,6 +70,46 @@ double PffCostAtTime(const typename DoubleIntegrator<D>::State& from,
 
 namespace internal {
 
+// The quartic's coefficients of the header for the fixed axes.
+template <int D, int K>
+void PffCoefficients(const typename DoubleIntegrator<D>::State& from,
+                     const Eigen::Matrix<double, K, 1>& target,
+                     const typename DoubleIntegrator<D>::Control& r, double* k1, double* k2,
+                     double* k3) {
+  *k1 = *k2 = *k3 = 0.0;
+  for (int i = 0; i < K; ++i) {
+    const double a = target[i] - from[i];
+    const double v = from[D + i];
+    *k3 += 3.0 * r[i] * a * a;
+    *k2 -= 6.0 * r[i] * a * v;
+    *k1 += 3.0 * r[i] * v * v;
+  }
+}
+
+// Whether the coefficients need the rescaled problem (or are NaN).
+inline bool PffNeedsRescale(double k1, double k2, double k3) {
+  return !(k1 <= kRescaleAbove && std::abs(k2) <= kRescaleAbove && k3 <= kRescaleAbove);
+}
+
+// The least exact cost over the candidate times (first of ties), and its time.
+template <int D, int K>
+double PffBestCandidate(const typename DoubleIntegrator<D>::State& from,
+                        const Eigen::Matrix<double, K, 1>& target,
+                        const typename DoubleIntegrator<D>::Control& r, double w,
+                        const FreeTimeCandidates& c, double* duration) {
+  double best = std::numeric_limits<double>::infinity(), best_t = best;
+  for (int j = 0; j < c.count; ++j) {
+    if (!(c.time[j] > 0.0)) continue;
+    const double J = PffCostAtTime<D, K>(from, target, r, w, c.time[j]);
+    if (J < best) {
+      best = J;
+      best_t = c.time[j];
+    }
+  }
+  if (duration != nullptr) *duration = best_t;
+  return best;
+}
+
 template <int D, int K>
 double PffCost(const typename DoubleIntegrator<D>::State& from,
                const Eigen::Matrix<double, K, 1>& target,
@@ -80,15 +123,9 @@ double PffCost(const typename DoubleIntegrator<D>::State& from,
     return 0.0;
   }
   if (!(w > 0.0)) return kInf;
-  double k1 = 0.0, k2 = 0.0, k3 = 0.0;
-  for (int i = 0; i < K; ++i) {
-    const double a = target[i] - from[i];
-    const double v = from[D + i];
-    k3 += 3.0 * r[i] * a * a;
-    k2 -= 6.0 * r[i] * a * v;
-    k1 += 3.0 * r[i] * v * v;
-  }
-  if (!(k1 <= kRescaleAbove && std::abs(k2) <= kRescaleAbove && k3 <= kRescaleAbove)) {
+  double k1, k2, k3;
+  PffCoefficients<D, K>(from, target, r, &k1, &k2, &k3);
+  if (PffNeedsRescale(k1, k2, k3)) {
     // Huge distances or speeds (or NaN): solve the problem with positions /
     // lam^2 and velocities / lam, whose J and T are those of this one / lam.
     if (!may_rescale) return kInf;
@@ -109,18 +146,8 @@ double PffCost(const typename DoubleIntegrator<D>::State& from,
     if (duration != nullptr) *duration = lam * T;
     return lam * J;
   }
-  const FreeTimeCandidates c = FreeTimeLocalMinima(w, k1, k2, k3);
-  double best = kInf, best_t = kInf;
-  for (int j = 0; j < c.count; ++j) {
-    if (!(c.time[j] > 0.0)) continue;
-    const double J = PffCostAtTime<D, K>(from, target, r, w, c.time[j]);
-    if (J < best) {
-      best = J;
-      best_t = c.time[j];
-    }
-  }
-  if (duration != nullptr) *duration = best_t;
-  return best;
+  return PffBestCandidate<D, K>(from, target, r, w, FreeTimeLocalMinima(w, k1, k2, k3),
+                                duration);
 }
 
 }  // namespace internal
@@ -134,6 +161,46 @@ double PffCost(const typename DoubleIntegrator<D>::State& from,
                const typename DoubleIntegrator<D>::Control& r, double w,
                double* duration = nullptr) {
   return internal::PffCost<D, K>(from, target, r, w, duration, true);
+}
+
+// costs[i] = PffCost<D, 2>(from.col(i), target, r, w) for every column of
+// `from` (2D x n states; costs has n entries), bit for bit: the columns are
+// taken in chunks, their quartics solved four at a time in SIMD lanes
+// (FreeTimeLocalMinimaBatch); coincident, rescaled and w <= 0 cases go
+// through PffCost itself. No allocation.
+template <int D>
+void PffCostBatch(const Eigen::Ref<const Eigen::MatrixXd>& from, const Eigen::Vector2d& target,
+                  const typename DoubleIntegrator<D>::Control& r, double w,
+                  Eigen::Ref<Eigen::VectorXd> costs) {
+  using State = typename DoubleIntegrator<D>::State;
+  KINOPLAN_CHECK(from.rows() == 2 * D && from.cols() == costs.size())
+      << from.rows() << " x " << from.cols() << " states, " << costs.size() << " costs";
+  constexpr int kChunk = 64;
+  double k1[kChunk], k2[kChunk], k3[kChunk];
+  int column[kChunk];
+  FreeTimeCandidates candidates[kChunk];
+  for (Eigen::Index begin = 0; begin < from.cols(); begin += kChunk) {
+    const Eigen::Index end = std::min<Eigen::Index>(begin + kChunk, from.cols());
+    int m = 0;  // the chunk's columns for the lanes, in order
+    for (Eigen::Index i = begin; i < end; ++i) {
+      const State x = from.col(i);
+      if (w > 0.0 && !(x.template head<2>() == target)) {
+        internal::PffCoefficients<D, 2>(x, target, r, &k1[m], &k2[m], &k3[m]);
+        if (!internal::PffNeedsRescale(k1[m], k2[m], k3[m])) {
+          column[m++] = static_cast<int>(i);
+          continue;
+        }
+      }
+      costs[i] = PffCost<D, 2>(x, target, r, w);
+    }
+    FreeTimeLocalMinimaBatch(w, absl::MakeConstSpan(k1, m), absl::MakeConstSpan(k2, m),
+                             absl::MakeConstSpan(k3, m), absl::MakeSpan(candidates, m));
+    for (int j = 0; j < m; ++j) {
+      const State x = from.col(column[j]);
+      costs[column[j]] =
+          internal::PffBestCandidate<D, 2>(x, target, r, w, candidates[j], nullptr);
+    }
+  }
 }
 
 // The minimum-energy arc for the fixed arrival time T > 0; arc.to is the

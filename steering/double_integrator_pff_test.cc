@@ -1,8 +1,11 @@
 #include "steering/double_integrator_pff.h"
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
+
+#include <Eigen/Core>
 
 #include "dynamics/double_integrator.h"
 #include "gtest/gtest.h"
@@ -263,6 +266,80 @@ TYPED_TEST(PffTest, NonFiniteInputIsInfeasible) {
   p.x0[D] = std::numeric_limits<double>::infinity();
   EXPECT_EQ((PffCost<D, K>(p.x0, p.p1, p.r, p.w)), std::numeric_limits<double>::infinity());
   EXPECT_FALSE((SolvePff<D, K>(p.x0, p.p1, p.r, p.w).feasible()));
+}
+
+// PffCostBatch equals PffCost bit for bit (the same operations per lane):
+// random geometries at several scales (one or two local minima in T),
+// coincident positions, zero velocities, huge problems (rescaled),
+// non-finite states (+inf), every batch length across the lane width and
+// the chunk size, and w <= 0.
+template <int D>
+void ExpectBatchEqualsScalar(std::mt19937_64& rng, int columns, double pos, double vel,
+                             double w) {
+  using State = typename DoubleIntegrator<D>::State;
+  const typename DoubleIntegrator<D>::Control r = RandomWeights<D>(rng, 0.2, 5.0);
+  const Eigen::Vector2d target(std::uniform_real_distribution<double>(-pos, pos)(rng),
+                               std::uniform_real_distribution<double>(-pos, pos)(rng));
+  Eigen::MatrixXd from(2 * D, columns);
+  std::uniform_int_distribution<int> kind(0, 9);
+  for (int i = 0; i < columns; ++i) {
+    State x = RandomState<D>(rng, pos, vel);
+    switch (kind(rng)) {
+      case 0:  // coincident position (cost 0), any velocity
+        x.template head<2>() = target;
+        break;
+      case 1:  // at rest
+        x.template tail<D>().setZero();
+        break;
+      case 2:  // coincident and at rest
+        x.template head<2>() = target;
+        x.template tail<D>().setZero();
+        break;
+      case 3:  // huge: the rescaled path
+        x *= 1e60;
+        break;
+      case 4:  // non-finite: +inf
+        x[i % (2 * D)] = i % 3 == 0 ? std::numeric_limits<double>::quiet_NaN()
+                                    : std::numeric_limits<double>::infinity();
+        break;
+      case 5:  // tiny
+        x.template head<2>() = target + 1e-9 * x.template head<2>();
+        break;
+      default:
+        break;
+    }
+    from.col(i) = x;
+  }
+  Eigen::VectorXd costs(columns);
+  PffCostBatch<D>(from, target, r, w, costs);
+  for (int i = 0; i < columns; ++i) {
+    const State x = from.col(i);
+    const double scalar = PffCost<D, 2>(x, target, r, w);
+    // Bit for bit (== also holds for +inf; PffCost never returns NaN).
+    ASSERT_EQ(std::memcmp(&costs[i], &scalar, sizeof scalar), 0)
+        << "column " << i << " of " << columns << ": batch " << costs[i] << " scalar " << scalar
+        << " from " << x.transpose() << " to " << target.transpose() << " w " << w;
+  }
+}
+
+TEST(PffBatchTest, EqualsScalarBitForBit) {
+  std::mt19937_64 rng(11);
+  for (int trial = 0; trial < 400; ++trial) {
+    const int columns = trial % 140;  // 0 .. 139: every tail, 1-3 chunks
+    const double pos = std::pow(10.0, trial % 7 - 3);   // 1e-3 .. 1e3
+    const double vel = std::pow(10.0, trial % 5 - 2);   // 1e-2 .. 1e2
+    ExpectBatchEqualsScalar<2>(rng, columns, pos, vel, 0.1 + trial % 4);
+    ExpectBatchEqualsScalar<3>(rng, columns, pos, vel, 1.0);
+  }
+  // No optimal arrival time: +inf except at the target itself.
+  ExpectBatchEqualsScalar<2>(rng, 77, 5.0, 1.0, 0.0);
+  ExpectBatchEqualsScalar<2>(rng, 77, 5.0, 1.0, -1.0);
+}
+
+// The planners' case in numbers: many pairs, each batch one target.
+TEST(PffBatchTest, ManyPlannerLikePairsEqualScalar) {
+  std::mt19937_64 rng(12);
+  for (int trial = 0; trial < 2000; ++trial) ExpectBatchEqualsScalar<2>(rng, 32, 10.0, 2.0, 1.0);
 }
 
 }  // namespace

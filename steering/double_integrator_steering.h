@@ -112,10 +112,7 @@ class DoubleIntegratorSteering final : public Steering {
   void DoSegCostPartialBatch(const Eigen::Ref<const Eigen::MatrixXd>& from,
                              const Eigen::Vector2d& to,
                              Eigen::Ref<Eigen::VectorXd> costs) override {
-    for (Eigen::Index i = 0; i < from.cols(); ++i) {
-      const State x0 = from.col(i);
-      costs[i] = di::PffCost<D, 2>(x0, to, r_, w_, nullptr);
-    }
+    di::PffCostBatch<D>(from, to, r_, w_, costs);
   }
   bool DoSteerPartial(const StateVector& from, const Eigen::Vector2d& to,
                       Edge* edge) override {
