@@ -20,6 +20,9 @@ cc_library(
     name = "double_integrator_free_time",
     srcs = ["double_integrator_free_time.cc"],
     hdrs = ["double_integrator_free_time.h"],
+    # sqrt without errno (the results are IEEE sqrt either way): lets the
+    # compiler use the vector sqrt in the batched solver's set-up.
+    copts = ["-fno-math-errno"],
     deps = [
         "//base:check",
         "//third_party:absl_base",

@@ -122,23 +122,41 @@ double Bisect(const Quartic& q, double lo, double hi) {
   return 0.5 * (lo + hi);
 }
 
-// ---- Four problems at once (FreeTimeLocalMinimaBatch) ----
-// GCC / Clang vector extensions: four doubles, one AVX register with
-// -march=native, two SSE2 registers in the portable build. Each lane runs
-// the scalar functions above operation for operation (a finished lane is
-// frozen by a mask while the others iterate), so it rounds exactly as they
-// do; what the lanes do not cover (the rare paths) the caller recomputes
-// with the scalar FreeTimeLocalMinima.
-using Lanes = double __attribute__((vector_size(4 * sizeof(double))));
+// ---- Many problems at once (FreeTimeLocalMinimaBatch) ----
+// GCC / Clang vector extensions: kLanes doubles (two AVX registers with
+// -march=native, two independent chains that hide the division latency;
+// four SSE2 registers in the portable build). Each lane runs the scalar
+// functions above operation for operation (a finished lane is frozen by a
+// mask while the others iterate), so it rounds exactly as they do; what the
+// lanes do not cover (the rare paths) goes through the scalar
+// FreeTimeLocalMinima itself.
+constexpr int kLanes = 8;
+using Lanes = double __attribute__((vector_size(kLanes * sizeof(double))));
 using Mask = decltype(Lanes{} < Lanes{});
 
-bool Any(const Mask& m) { return (m[0] | m[1] | m[2] | m[3]) != 0; }
+bool Any(const Mask& m) {
+  for (int j = 0; j < kLanes; ++j) {
+    if (m[j]) return true;
+  }
+  return false;
+}
+Lanes Splat(double x) {
+  Lanes v{};
+  for (int j = 0; j < kLanes; ++j) v[j] = x;
+  return v;
+}
+// v[j] = x[index[j]].
+Lanes Gather(const double* x, const int* index) {
+  Lanes v{};
+  for (int j = 0; j < kLanes; ++j) v[j] = x[index[j]];
+  return v;
+}
 
 // NewtonFromLeft(q, 0, limit, root) on the lanes `run`; *found: the lanes
 // where it returns true.
 void NewtonFromLeftLanes(const QuarticOf<Lanes>& q, const Lanes& limit, Mask run, Lanes* root,
                          Mask* found) {
-  const Lanes zero{};
+  const Lanes zero{}, tol = Splat(kRelStepConverged);
   Lanes x{};
   Mask ok{};
   for (int it = 0; it < kMaxNewton && Any(run); ++it) {
@@ -152,7 +170,7 @@ void NewtonFromLeftLanes(const QuarticOf<Lanes>& q, const Lanes& limit, Mask run
     const Lanes next = x + step;
     run &= ~(next > limit);
     x = run ? next : x;
-    const Mask converged = run & (step <= kRelStepConverged * x);
+    const Mask converged = run & (step <= tol * x);
     ok |= converged;
     run &= ~converged;
   }
@@ -164,8 +182,8 @@ void NewtonFromLeftLanes(const QuarticOf<Lanes>& q, const Lanes& limit, Mask run
 // it returns true.
 void RootConvexLanes(const QuarticOf<Lanes>& q, Lanes x, const Lanes& limit, Mask run,
                      Lanes* root, Mask* found) {
-  constexpr double h = kRelStepConvergedHalley, n = kRelStepConverged;
-  const Lanes zero{}, halley_tol{h, h, h, h}, newton_tol{n, n, n, n};
+  const Lanes zero{}, halley_tol = Splat(kRelStepConvergedHalley),
+              newton_tol = Splat(kRelStepConverged);
   Lanes fx = q.F(x), d = q.DF(x);
   run &= d > zero;
   Mask ok{};
@@ -199,43 +217,100 @@ void RootConvexLanes(const QuarticOf<Lanes>& q, Lanes x, const Lanes& limit, Mas
   *found = ok | run;
 }
 
-// FreeTimeLocalMinima of four problems: the common path in lanes, the rest
-// (precondition failures, k2 = k3 = 0, a first guess left of f's minimum,
-// no candidate at all) through the scalar function.
-void FourLocalMinima(double w, const double* k1, const double* k2, const double* k3,
-                     FreeTimeCandidates* out) {
-  const Lanes zero{};
-  const Lanes W{w, w, w, w}, K1{k1[0], k1[1], k1[2], k1[3]}, K2{k2[0], k2[1], k2[2], k2[3]},
-              K3{k3[0], k3[1], k3[2], k3[3]};
-  // x - x == 0 exactly when x is finite.
-  const Mask easy = (W > zero) & (K1 >= zero) & (K3 >= zero) & (K1 - K1 == zero) &
+// Up to kChunk problems. The set-up of FreeTimeLocalMinima per problem,
+// then each of its two root searches on the problems that need it, packed
+// into full lanes (so that lanes rarely idle), then the candidates; the
+// rest (precondition failures, k2 = k3 = 0, a first guess left of f's
+// minimum, no candidate at all) through the scalar function.
+constexpr int kChunk = 64;
+
+void ChunkLocalMinima(double w, const double* k1, const double* k2, const double* k3, int n,
+                      FreeTimeCandidates* out) {
+  // The set-up in lanes, kLanes problems at a time (the chunk padded with
+  // copies of its last problem): ti, which searches each problem needs, the
+  // first guess of the convex search.
+  double k1p[kChunk], k2p[kChunk], k3p[kChunk];
+  alignas(sizeof(Lanes)) double ti[kChunk], guess[kChunk];
+  double r_low[kChunk], r_high[kChunk];
+  bool easy[kChunk], want_high[kChunk], have_low[kChunk] = {}, have_high[kChunk] = {};
+  int low[kChunk + kLanes], high[kChunk + kLanes], n_low = 0, n_high = 0;
+  const int padded = (n + kLanes - 1) / kLanes * kLanes;
+  for (int i = 0; i < padded; ++i) {
+    k1p[i] = k1[std::min(i, n - 1)];
+    k2p[i] = k2[std::min(i, n - 1)];
+    k3p[i] = k3[std::min(i, n - 1)];
+  }
+  const Lanes zero{}, W = Splat(w);
+  for (int b = 0; b < padded; b += kLanes) {
+    Lanes K1{}, K2{}, K3{};
+    for (int j = 0; j < kLanes; ++j) {
+      K1[j] = k1p[b + j];
+      K2[j] = k2p[b + j];
+      K3[j] = k3p[b + j];
+    }
+    const QuarticOf<Lanes> q{W, K1, K2, K3};
+    // (Lanes that are not easy compute garbage, never used.)
+    Lanes t{}, g{};
+    const Lanes a = K1 / (6.0 * W), c = K1 * K1 + 12.0 * W * K3;
+    for (int j = 0; j < kLanes; ++j) t[j] = std::sqrt(a[j]);
+    Lanes e{};
+    for (int j = 0; j < kLanes; ++j) e[j] = std::sqrt(c[j]);
+    const Lanes h = (K1 + e) / (2.0 * W);
+    for (int j = 0; j < kLanes; ++j) g[j] = std::sqrt(h[j]);
+    const Mask monotone = q.DF(t) >= zero;
+    const Lanes f_ti = q.F(t);
+    const Mask ok = (W > zero) & (K1 >= zero) & (K3 >= zero) & (K1 - K1 == zero) &
                     (K2 - K2 == zero) & (K3 - K3 == zero) & (W - W == zero) &
                     ~((K3 == zero) & (K2 == zero));
-  Lanes ti{}, guess{};
-  for (int j = 0; j < 4; ++j) {
-    if (!easy[j]) continue;
-    ti[j] = std::sqrt(k1[j] / (6.0 * w));
-    guess[j] = std::sqrt((k1[j] + std::sqrt(k1[j] * k1[j] + 12.0 * w * k3[j])) / (2.0 * w));
+    const Mask low_lanes = ok & (-2.0 * K2 > zero) & (~monotone | (f_ti >= zero));
+    const Mask high_lanes = ok & (~monotone | (f_ti < zero));
+    for (int j = 0; j < kLanes && b + j < n; ++j) {
+      const int i = b + j;
+      easy[i] = ok[j] != 0;
+      want_high[i] = high_lanes[j] != 0;
+      ti[i] = t[j];
+      guess[i] = g[j];
+      if (low_lanes[j]) low[n_low++] = i;
+      if (high_lanes[j]) high[n_high++] = i;
+    }
   }
-  const QuarticOf<Lanes> q{W, K1, K2, K3};
-  const Mask monotone = q.DF(ti) >= zero;
-  const Lanes f_ti = q.F(ti);
-  const Mask want_low = easy & (-2.0 * K2 > zero) & (~monotone | (f_ti >= zero));
-  const Mask want_high = easy & (~monotone | (f_ti < zero));
-  Lanes r_low, r_high;
-  Mask have_low, have_high;
-  NewtonFromLeftLanes(q, ti, want_low, &r_low, &have_low);
-  RootConvexLanes(q, guess, ti, want_high, &r_high, &have_high);
-  for (int j = 0; j < 4; ++j) {
-    const bool low = have_low[j] != 0, high = have_high[j] != 0;
-    if (!easy[j] || (want_high[j] && !high) || !(low || high)) {
-      out[j] = FreeTimeLocalMinima(w, k1[j], k2[j], k3[j]);
+  // Packed runs of kLanes problems; the last run's spare lanes repeat its
+  // first problem (their results are not used).
+  auto run_packed = [&](int* index, int count, auto&& solve) {
+    for (int b = 0; b < count; b += kLanes) {
+      for (int j = count; j < b + kLanes; ++j) index[j] = index[b];
+      const int* ix = index + b;
+      const QuarticOf<Lanes> q{W, Gather(k1, ix), Gather(k2, ix), Gather(k3, ix)};
+      solve(q, ix, std::min(kLanes, count - b));
+    }
+  };
+  run_packed(low, n_low, [&](const QuarticOf<Lanes>& q, const int* ix, int m) {
+    Lanes root;
+    Mask found;
+    NewtonFromLeftLanes(q, Gather(ti, ix), ~Mask{}, &root, &found);
+    for (int j = 0; j < m; ++j) {
+      r_low[ix[j]] = root[j];
+      have_low[ix[j]] = found[j] != 0;
+    }
+  });
+  run_packed(high, n_high, [&](const QuarticOf<Lanes>& q, const int* ix, int m) {
+    Lanes root;
+    Mask found;
+    RootConvexLanes(q, Gather(guess, ix), Gather(ti, ix), ~Mask{}, &root, &found);
+    for (int j = 0; j < m; ++j) {
+      r_high[ix[j]] = root[j];
+      have_high[ix[j]] = found[j] != 0;
+    }
+  });
+  for (int i = 0; i < n; ++i) {
+    if (!easy[i] || (want_high[i] && !have_high[i]) || !(have_low[i] || have_high[i])) {
+      out[i] = FreeTimeLocalMinima(w, k1[i], k2[i], k3[i]);
       continue;
     }
     FreeTimeCandidates c;
-    if (low) c.time[c.count++] = r_low[j];
-    if (high && !(low && r_high[j] == r_low[j])) c.time[c.count++] = r_high[j];
-    out[j] = c;
+    if (have_low[i]) c.time[c.count++] = r_low[i];
+    if (have_high[i] && !(have_low[i] && r_high[i] == r_low[i])) c.time[c.count++] = r_high[i];
+    out[i] = c;
   }
 }
 
@@ -299,20 +374,10 @@ void FreeTimeLocalMinimaBatch(double w, absl::Span<const double> k1,
   const std::size_t n = out.size();
   KINOPLAN_CHECK(k1.size() == n && k2.size() == n && k3.size() == n)
       << k1.size() << ", " << k2.size() << ", " << k3.size() << " coefficients for " << n;
-  std::size_t i = 0;
-  for (; i + 4 <= n; i += 4) FourLocalMinima(w, &k1[i], &k2[i], &k3[i], &out[i]);
-  if (i == n) return;
-  // The last 1-3 problems, padded with copies of the last one.
-  double a[4], b[4], c[4];
-  FreeTimeCandidates tail[4];
-  for (std::size_t j = 0; j < 4; ++j) {
-    const std::size_t from = std::min(i + j, n - 1);
-    a[j] = k1[from];
-    b[j] = k2[from];
-    c[j] = k3[from];
+  for (std::size_t i = 0; i < n; i += kChunk) {
+    const int m = static_cast<int>(std::min<std::size_t>(kChunk, n - i));
+    ChunkLocalMinima(w, &k1[i], &k2[i], &k3[i], m, &out[i]);
   }
-  FourLocalMinima(w, a, b, c, tail);
-  for (std::size_t j = 0; i + j < n; ++j) out[i + j] = tail[j];
 }
 
 }  // namespace kinoplan::di

@@ -68,11 +68,13 @@ struct FreeTimeCandidates {
 FreeTimeCandidates FreeTimeLocalMinima(double w, double k1, double k2, double k3);
 
 // out[i] = FreeTimeLocalMinima(w, k1[i], k2[i], k3[i]) for every i, bit for
-// bit, four problems at a time in SIMD lanes (same operations in the same
-// order per lane, a finished lane masked while the others iterate; the rare
-// paths, e.g. a first guess left of f's minimum, through the scalar
-// function). All four spans have the same size (checked). For the planners'
-// candidate sets: FMT*'s parent search ranks 10-50 candidates per target.
+// bit, with the root searches in SIMD lanes: the problems that need each of
+// the two searches are packed eight to a vector, each lane runs the same
+// operations in the same order as the scalar (a finished lane masked while
+// the others iterate), and the rare paths (e.g. a first guess left of f's
+// minimum, the bisection) go through the scalar function. All four spans
+// have the same size (checked). For the planners' candidate sets: FMT*'s
+// parent search ranks 10-50 candidates per target.
 void FreeTimeLocalMinimaBatch(double w, absl::Span<const double> k1,
                               absl::Span<const double> k2, absl::Span<const double> k3,
                               absl::Span<FreeTimeCandidates> out);

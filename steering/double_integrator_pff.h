@@ -165,7 +165,7 @@ double PffCost(const typename DoubleIntegrator<D>::State& from,
 
 // costs[i] = PffCost<D, 2>(from.col(i), target, r, w) for every column of
 // `from` (2D x n states; costs has n entries), bit for bit: the columns are
-// taken in chunks, their quartics solved four at a time in SIMD lanes
+// taken in chunks, their quartics solved in SIMD lanes
 // (FreeTimeLocalMinimaBatch); coincident, rescaled and w <= 0 cases go
 // through PffCost itself. No allocation.
 template <int D>

@@ -100,6 +100,35 @@ void BM_PffSegCostViaInterface(benchmark::State& state) {
 }
 BENCHMARK(BM_PffSegCostViaInterface);
 
+// SegCost for a candidate set, as FMT*'s parent search asks it: range(0)
+// parents (the same random states as above, 4 x n) to one target per call,
+// through the Steering interface's SegCostPartialBatch (DI: PffCostBatch,
+// SIMD lanes). Counter ns_per_pair: the time per pair.
+void BM_PffSegCostBatch(benchmark::State& state) {
+  const std::vector<Case> cases = MakeCases(false, false);
+  const int n = static_cast<int>(state.range(0));
+  DI di;
+  DoubleIntegrator2DSteering concrete(di, RunningCost{kW, ControlVector(kR)});
+  Steering& steer = concrete;
+  // kCases / n batches of n distinct states, each with its own target.
+  const int batches = kCases / n;
+  std::vector<Eigen::MatrixXd> from(batches, Eigen::MatrixXd(4, n));
+  for (int b = 0; b < batches; ++b) {
+    for (int j = 0; j < n; ++j) from[b].col(j) = cases[b * n + j].from;
+  }
+  Eigen::VectorXd costs(n);
+  int i = 0;
+  for (auto _ : state) {
+    const int b = i++ % batches;
+    steer.SegCostPartialBatch(from[b], cases[b].goal, costs);
+    benchmark::DoNotOptimize(costs.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["ns_per_pair"] = benchmark::Counter(
+      1e-9 * n, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_PffSegCostBatch)->Arg(4)->Arg(16)->Arg(32)->Arg(64);
+
 void BM_TpbvpSegCostViaInterface(benchmark::State& state) {
   const std::vector<Case> cases = MakeCases(false, false);
   DI di;
