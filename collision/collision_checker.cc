@@ -108,14 +108,18 @@ bool CollisionChecker::PointFree(const Eigen::Vector2d& p) const {
       p, [&](uint32_t id) { return id < nd ? hits_disc(discs_[id]) : hits_box(boxes_[id - nd]); });
 }
 
-bool CollisionChecker::SegmentFree(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
+bool CollisionChecker::SegmentInWorkspace(const Eigen::Vector2d& a,
+                                          const Eigen::Vector2d& b) const {
   // The open workspace is convex: the segment stays inside iff both ends do.
-  if (!(a.x() > workspace_min_.x() && a.x() < workspace_max_.x() &&
-        a.y() > workspace_min_.y() && a.y() < workspace_max_.y() &&
-        b.x() > workspace_min_.x() && b.x() < workspace_max_.x() &&
-        b.y() > workspace_min_.y() && b.y() < workspace_max_.y())) {
-    return false;
-  }
+  return a.x() > workspace_min_.x() && a.x() < workspace_max_.x() &&
+         a.y() > workspace_min_.y() && a.y() < workspace_max_.y() &&
+         b.x() > workspace_min_.x() && b.x() < workspace_max_.x() &&
+         b.y() > workspace_min_.y() && b.y() < workspace_max_.y();
+}
+
+bool CollisionChecker::SegmentMisses(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                                     absl::Span<const Disc> discs,
+                                     absl::Span<const RoundedBox> boxes) const {
   const double min_x = std::min(a.x(), b.x()), max_x = std::max(a.x(), b.x());
   const double min_y = std::min(a.y(), b.y()), max_y = std::max(a.y(), b.y());
   // Closed boxes: an obstacle box that only touches the segment's box is
@@ -130,18 +134,63 @@ bool CollisionChecker::SegmentFree(const Eigen::Vector2d& a, const Eigen::Vector
   auto hits_box = [&](const RoundedBox& r) {
     return overlaps(r.box) && geometry::SegmentTouchesRoundedBox(a, b, r.lo, r.hi, inflation_);
   };
-  if (!use_grid_) return Scan(hits_disc, hits_box);
+  if (!use_grid_) {
+    for (const Disc& d : discs) {
+      if (hits_disc(d)) return false;
+    }
+    for (const RoundedBox& r : boxes) {
+      if (hits_box(r)) return false;
+    }
+    return true;
+  }
   const uint32_t nd = static_cast<uint32_t>(discs_.size());
   return !grid_.AnyAlongSegment(a, b, [&](uint32_t id) {
     return id < nd ? hits_disc(discs_[id]) : hits_box(boxes_[id - nd]);
   });
 }
 
+bool CollisionChecker::SegmentFree(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
+  return SegmentInWorkspace(a, b) && SegmentMisses(a, b, discs_, boxes_);
+}
+
 bool CollisionChecker::PathFree(absl::Span<const Eigen::Vector2d> points) const {
   if (points.empty()) return true;
   if (points.size() == 1) return PointFree(points[0]);
+  // Without the grid, only the obstacles whose boxes meet the path's
+  // bounding box can pass a segment's bounding-box test: each segment is
+  // tested against those alone (the same verdicts, fewer tests; a
+  // non-finite point fails the workspace test first).
+  Disc near_discs[kScanUpTo];
+  RoundedBox near_boxes[kScanUpTo];
+  absl::Span<const Disc> discs = discs_;
+  absl::Span<const RoundedBox> boxes = boxes_;
+  if (!use_grid_) {
+    GridBox path{points[0].x(), points[0].y(), points[0].x(), points[0].y()};
+    for (const Eigen::Vector2d& p : points) {
+      path.min_x = std::min(path.min_x, p.x());
+      path.max_x = std::max(path.max_x, p.x());
+      path.min_y = std::min(path.min_y, p.y());
+      path.max_y = std::max(path.max_y, p.y());
+    }
+    auto overlaps = [&](const GridBox& box) {
+      return box.min_x <= path.max_x && box.max_x >= path.min_x && box.min_y <= path.max_y &&
+             box.max_y >= path.min_y;
+    };
+    std::size_t nd = 0, nb = 0;
+    for (const Disc& d : discs_) {
+      if (overlaps(d.box)) near_discs[nd++] = d;
+    }
+    for (const RoundedBox& b : boxes_) {
+      if (overlaps(b.box)) near_boxes[nb++] = b;
+    }
+    discs = absl::MakeConstSpan(near_discs, nd);
+    boxes = absl::MakeConstSpan(near_boxes, nb);
+  }
   for (std::size_t i = 0; i + 1 < points.size(); ++i) {
-    if (!SegmentFree(points[i], points[i + 1])) return false;
+    if (!SegmentInWorkspace(points[i], points[i + 1]) ||
+        !SegmentMisses(points[i], points[i + 1], discs, boxes)) {
+      return false;
+    }
   }
   return true;
 }

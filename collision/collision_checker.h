@@ -27,7 +27,9 @@
 // of a boundary. Overlapping obstacles are fine.
 //
 // Cost: up to 16 distinct obstacles every query tests them all (one
-// bounding-box reject test per obstacle before the exact segment test).
+// bounding-box reject test per obstacle before the exact segment test;
+// PathFree first keeps the obstacles whose boxes meet the whole path's
+// bounding box and tests each segment against those only).
 // Beyond, a broadphase (collision/uniform_grid.h, a uniform grid over the
 // workspace and the inflated obstacles' bounding boxes, built once in the
 // constructor in O(n log n)) hands each query only the obstacles near it:
@@ -156,6 +158,14 @@ class CollisionChecker {
     }
     return true;
   }
+
+  // Both ends strictly inside the workspace (NaN: false).
+  bool SegmentInWorkspace(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
+  // Whether the segment misses every obstacle: without the grid, those of
+  // `discs` and `boxes` (all of them, or a subset that holds every one whose
+  // box meets the segment's); with it, the grid's (the spans unused).
+  bool SegmentMisses(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                     absl::Span<const Disc> discs, absl::Span<const RoundedBox> boxes) const;
 
   // More than kScanUpTo distinct obstacles: the broadphase, where id
   // i < discs_.size() is discs_[i], else boxes_[i - discs_.size()].

@@ -190,6 +190,24 @@ void ExpectSameAnswers(const Scenario& s, uint64_t seed, double margin, int* com
               ref.SegmentFree(a, b) && ref.SegmentFree(b, 0.5 * (a + b)));
     ++*compared;
   }
+  // Longer polylines (PathFree keeps the obstacles near the whole path):
+  // random walks of 2-40 steps of up to 5 % of the workspace, as densified
+  // edges are.
+  std::uniform_int_distribution<int> steps(1, 39);
+  std::uniform_real_distribution<double> step(0.0, 0.05 * size.norm());
+  for (std::size_t i = 0; i < pts.size(); i += 3) {
+    std::vector<V> path = {pts[i]};
+    const int n = steps(rng);
+    double t = angle(rng);
+    for (int k = 0; k < n; ++k) {
+      t += 0.3 * (angle(rng) - M_PI);
+      path.push_back(path.back() + step(rng) * V(std::cos(t), std::sin(t)));
+    }
+    bool want = true;
+    for (std::size_t k = 0; k + 1 < path.size(); ++k) want = want && ref.SegmentFree(path[k], path[k + 1]);
+    ASSERT_EQ(checker.PathFree(path), want) << s.name << " walk from " << pts[i].transpose();
+    ++*compared;
+  }
 }
 
 TEST(CollisionCheckerEquivalenceTest, ShippedScenarios) {

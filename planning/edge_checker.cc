@@ -14,6 +14,9 @@ void DensifyPositions(const System& system, const Trajectory& traj, double resol
   if (traj.empty()) return;
   out->push_back(system.Position(traj.x[0]));
   const auto& idx = system.position_indices();
+  // f at sample `f_sample` (reused as the next interval's start).
+  StateVector f_start;
+  int f_sample = -1;
   for (int i = 0; i + 1 < traj.size(); ++i) {
     const double h = traj.t[i + 1] - traj.t[i];
     if (h <= 0) continue;  // a control jump: same point
@@ -22,7 +25,8 @@ void DensifyPositions(const System& system, const Trajectory& traj, double resol
     const int steps =
         resolution_s > 0 ? std::max(1, static_cast<int>(std::ceil(h / resolution_s - 1e-9))) : 1;
     if (steps > 1) {
-      const StateVector f0 = system.Derivative(traj.x[i], traj.u[i]);
+      if (f_sample != i) f_start = system.Derivative(traj.x[i], traj.u[i]);
+      const StateVector& f0 = f_start;
       const StateVector f1 = system.Derivative(traj.x[i + 1], traj.u[i + 1]);
       const Eigen::Vector2d m0 = h * Eigen::Vector2d(f0[idx[0]], f0[idx[1]]);
       const Eigen::Vector2d m1 = h * Eigen::Vector2d(f1[idx[0]], f1[idx[1]]);
@@ -33,6 +37,8 @@ void DensifyPositions(const System& system, const Trajectory& traj, double resol
         const double h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
         out->push_back(h00 * p0 + h10 * m0 + h01 * p1 + h11 * m1);
       }
+      f_start = f1;
+      f_sample = i + 1;
     }
     out->push_back(p1);
   }
