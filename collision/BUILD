@@ -121,6 +121,7 @@ cc_binary(
     data = ["//data:scenarios"],
     deps = [
         ":collision_checker",
+        ":obstacle_scaling",
         ":scenario",
         "//third_party:benchmark_main",
     ],
@@ -151,6 +152,18 @@ cc_library(
         "//third_party:absl_status",
         "//third_party:absl_strings",
         "//third_party:eigen",
+    ],
+)
+
+# The obstacle-scaling table's scenarios (benchmarks only).
+cc_library(
+    name = "obstacle_scaling",
+    hdrs = ["obstacle_scaling.h"],
+    deps = [
+        ":random_scenario",
+        ":scenario",
+        "//base:check",
+        "//third_party:absl_status",
     ],
 )
 

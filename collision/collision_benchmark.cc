@@ -13,6 +13,12 @@
 // cut at exactly N obstacles), queries uniform over the whole tiled
 // workspace: the same local obstacle density with N = 12 ... 100,000
 // obstacles, so a broadphase should make the cost flat in N.
+//
+// BM_SegmentFreeScattered/N/L: the obstacle-scaling table's scenarios,
+// di_forest magnified to 200 x 200 m with its circles replaced by N seeded
+// random grains (collision/obstacle_scaling.h: radius 0.2-0.4 mm); segments
+// as above but of length 2-20 cm (L = 0: what the planners query there,
+// edges densified at 0.01 s, speeds up to about 20 m/s) or 0.5-2 m (L = 1).
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -25,6 +31,7 @@
 #include "benchmark/benchmark.h"
 #include "collision/collision_checker.h"
 #include "collision/scenario.h"
+#include "collision/obstacle_scaling.h"
 
 namespace kinoplan {
 namespace {
@@ -45,11 +52,12 @@ struct Segments {
   std::vector<Eigen::Vector2d> a, b;
 };
 
-Segments RandomSegments(const Scenario& s, uint64_t seed) {
+Segments RandomSegments(const Scenario& s, uint64_t seed, double min_length = 0.5,
+                        double max_length = 2.0) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> ux(s.workspace_min.x(), s.workspace_max.x());
   std::uniform_real_distribution<double> uy(s.workspace_min.y(), s.workspace_max.y());
-  std::uniform_real_distribution<double> len(0.5, 2.0), angle(0, 2 * M_PI);
+  std::uniform_real_distribution<double> len(min_length, max_length), angle(0, 2 * M_PI);
   Segments out;
   while (static_cast<int>(out.a.size()) < kCount) {
     const Eigen::Vector2d a(ux(rng), uy(rng));
@@ -187,6 +195,26 @@ void BM_BuildTiled(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_BuildTiled)->Arg(1000)->Arg(100000)->Unit(benchmark::kMillisecond);
+
+void BM_SegmentFreeScattered(benchmark::State& state) {
+  const Scenario s = ObstacleScalingScenario(Load("di_forest"), static_cast<int>(state.range(0)));
+  const CollisionChecker checker(s);
+  const bool long_segments = state.range(1) != 0;
+  const Segments seg = long_segments ? RandomSegments(s, 42) : RandomSegments(s, 42, 0.02, 0.2);
+  CycleQueries(state, checker, [&](int i) { return checker.SegmentFree(seg.a[i], seg.b[i]); });
+}
+BENCHMARK(BM_SegmentFreeScattered)
+    ->ArgsProduct({{10, 100, 1000, 10000, 100000}, {0, 1}});
+
+// Building the checker of the scattered scenario.
+void BM_BuildScattered(benchmark::State& state) {
+  const Scenario s = ObstacleScalingScenario(Load("di_forest"), static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    const CollisionChecker checker(s);
+    benchmark::DoNotOptimize(checker.num_obstacles());
+  }
+}
+BENCHMARK(BM_BuildScattered)->Arg(10)->Arg(100000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace kinoplan

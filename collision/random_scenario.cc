@@ -317,4 +317,51 @@ absl::StatusOr<Scenario> GenerateRandomScenario(const RandomScenarioOptions& o, 
   return s;
 }
 
+absl::StatusOr<Scenario> ScatterCircles(const Scenario& base, int count, double min_radius,
+                                        double max_radius, double keep_clear, uint64_t seed) {
+  auto Bad = [](absl::string_view field, absl::string_view reason) {
+    return absl::InvalidArgumentError(absl::StrCat("ScatterCircles ", field, ": ", reason));
+  };
+  if (count < 0 || count > kMaxScenarioObstacles - static_cast<int>(base.obstacles.size())) {
+    return Bad("count", absl::StrCat("must be in [0, ", kMaxScenarioObstacles, " - ",
+                                     base.obstacles.size(), " obstacles], got ", count));
+  }
+  if (!Finite(min_radius) || !Finite(max_radius) || !(min_radius > 0) ||
+      !(max_radius >= min_radius)) {
+    return Bad("min_radius / max_radius",
+               absl::StrCat("must be finite with 0 < min <= max, got ", min_radius, " / ",
+                            max_radius));
+  }
+  if (!Finite(keep_clear) || keep_clear < 0) {
+    return Bad("keep_clear", absl::StrCat("must be finite and >= 0, got ", keep_clear));
+  }
+  const Eigen::Vector2d lo = base.workspace_min, hi = base.workspace_max;
+  if (2 * max_radius >= (hi - lo).minCoeff()) {
+    return Bad("max_radius", "a circle of that size does not fit in the workspace");
+  }
+  const Eigen::Vector2d start = base.start.head<2>();
+  Scenario s = base;
+  s.obstacles.reserve(base.obstacles.size() + count);
+  Draw draw(seed, count);
+  for (int i = 0; i < count; ++i) {
+    bool placed = false;
+    for (int attempt = 0; attempt < 1000 && !placed; ++attempt) {
+      const double r = draw.Uniform(min_radius, max_radius);
+      const Eigen::Vector2d c(draw.Uniform(lo.x() + r, hi.x() - r),
+                              draw.Uniform(lo.y() + r, hi.y() - r));
+      const double clear = keep_clear + r + base.robot_radius;
+      if ((c - start).norm() <= clear || (c - base.goal_position).norm() <= clear) continue;
+      s.obstacles.push_back(Obstacle{Circle{c, r}});
+      placed = true;
+    }
+    if (!placed) {
+      return absl::ResourceExhaustedError(absl::StrCat(
+          "ScatterCircles: circle ", i, " of ", count, " found no place in 1000 draws (seed ",
+          seed, "): keep_clear too large for the workspace"));
+    }
+  }
+  s.name = absl::StrCat(base.name, "_scatter", count, "_s", seed);
+  return s;
+}
+
 }  // namespace kinoplan

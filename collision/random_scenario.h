@@ -9,6 +9,7 @@
 //   absl::Status ok = o.Validate();
 //   absl::StatusOr<Scenario> s = GenerateRandomScenario(o, /*seed=*/1, /*index=*/7);
 //   std::string text = ScenarioToJson(*s);   // a file //tools:plan can re-run
+//   absl::StatusOr<Scenario> dust = ScatterCircles(*s, 100000, 2e-4, 4e-4, 0.5, /*seed=*/1);
 //
 // Contract:
 //  - Deterministic per (options, seed, index): environment `index` of seed
@@ -123,6 +124,19 @@ struct RandomScenarioOptions {
 // InvalidArgument). Name: "random_<system>_s<seed>_<index>".
 absl::StatusOr<Scenario> GenerateRandomScenario(const RandomScenarioOptions& options,
                                                 uint64_t seed, int index);
+
+// `base` with `count` more circles (for the obstacle-scaling benchmarks:
+// many small obstacles in one workspace): centres uniform over the
+// workspace, radii uniform in [min_radius, max_radius], each circle redrawn
+// while it comes within keep_clear of the start or the goal position (or
+// leaves the workspace). Deterministic per (base, count, radii, seed), with
+// the same draws as GenerateRandomScenario (any standard library).
+// InvalidArgument naming the argument: count < 0, count + base's obstacles
+// above kMaxScenarioObstacles, radii not 0 < min <= max, keep_clear < 0,
+// non-finite numbers; ResourceExhausted when a circle cannot be placed in
+// 1000 draws.
+absl::StatusOr<Scenario> ScatterCircles(const Scenario& base, int count, double min_radius,
+                                        double max_radius, double keep_clear, uint64_t seed);
 
 }  // namespace kinoplan
 

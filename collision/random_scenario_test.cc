@@ -275,5 +275,51 @@ TEST(RandomScenarioTest, BadOptionsAndIndexAreRefusedNamingTheField) {
             absl::StatusCode::kInvalidArgument);
 }
 
+TEST(ScatterCirclesTest, DeterministicCountsRadiiAndClearance) {
+  RandomScenarioOptions o;
+  o.system = "double_integrator_2d";
+  absl::StatusOr<Scenario> base = GenerateRandomScenario(o, 3, 0);
+  ASSERT_TRUE(base.ok()) << base.status().message();
+  absl::StatusOr<Scenario> a = ScatterCircles(*base, 5000, 0.01, 0.03, 0.5, 7);
+  absl::StatusOr<Scenario> b = ScatterCircles(*base, 5000, 0.01, 0.03, 0.5, 7);
+  absl::StatusOr<Scenario> c = ScatterCircles(*base, 5000, 0.01, 0.03, 0.5, 8);
+  ASSERT_TRUE(a.ok() && b.ok() && c.ok());
+  EXPECT_EQ(ScenarioToJson(*a), ScenarioToJson(*b));
+  EXPECT_NE(ScenarioToJson(*a), ScenarioToJson(*c));
+  ASSERT_EQ(a->obstacles.size(), base->obstacles.size() + 5000);
+  for (std::size_t i = 0; i < base->obstacles.size(); ++i) {
+    EXPECT_EQ(std::get<Circle>(a->obstacles[i].shape).center,
+              std::get<Circle>(base->obstacles[i].shape).center);
+  }
+  const Eigen::Vector2d start = a->start.head<2>();
+  for (std::size_t i = base->obstacles.size(); i < a->obstacles.size(); ++i) {
+    const Circle& k = std::get<Circle>(a->obstacles[i].shape);
+    EXPECT_GE(k.radius, 0.01);
+    EXPECT_LE(k.radius, 0.03);
+    EXPECT_GT((k.center - start).norm(), 0.5 + k.radius);
+    EXPECT_GT((k.center - a->goal_position).norm(), 0.5 + k.radius);
+    EXPECT_TRUE((k.center.array() - k.radius >= a->workspace_min.array()).all());
+    EXPECT_TRUE((k.center.array() + k.radius <= a->workspace_max.array()).all());
+  }
+  // A file the loader accepts.
+  EXPECT_TRUE(ParseScenario(ScenarioToJson(*a), "<scatter>").ok());
+}
+
+TEST(ScatterCirclesTest, BadArgumentsNameTheArgument) {
+  RandomScenarioOptions o;
+  absl::StatusOr<Scenario> base = GenerateRandomScenario(o, 3, 0);
+  ASSERT_TRUE(base.ok());
+  auto message = [&](int n, double lo, double hi, double clear) {
+    absl::StatusOr<Scenario> s = ScatterCircles(*base, n, lo, hi, clear, 1);
+    return s.ok() ? std::string("ok") : std::string(s.status().message());
+  };
+  EXPECT_NE(message(-1, 0.1, 0.2, 0).find("count"), std::string::npos);
+  EXPECT_NE(message(kMaxScenarioObstacles, 0.1, 0.2, 0).find("count"), std::string::npos);
+  EXPECT_NE(message(10, 0.0, 0.2, 0).find("min_radius"), std::string::npos);
+  EXPECT_NE(message(10, 0.3, 0.2, 0).find("min_radius"), std::string::npos);
+  EXPECT_NE(message(10, 0.1, 0.2, -1).find("keep_clear"), std::string::npos);
+  EXPECT_NE(message(10, 0.1, 0.2, 1e3).find("no place"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace kinoplan

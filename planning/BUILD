@@ -343,6 +343,8 @@ cc_binary(
     data = ["//data:scenarios"],
     deps = [
         ":fmt_pff",
+        "//collision:obstacle_scaling",
+        "//collision:scenario",
         ":fmt_star",
         ":kino_rrt_star",
         ":setup",

@@ -3,10 +3,13 @@
 // neighbour search and edge (collision) checks.
 //
 //   bazel run --config=bench //planning:planner_benchmark
+#include <map>
 #include <memory>
 #include <string>
 
 #include "benchmark/benchmark.h"
+#include "collision/obstacle_scaling.h"
+#include "collision/scenario.h"
 #include "planning/fmt_pff.h"
 #include "planning/fmt_star.h"
 #include "planning/kino_rrt_star.h"
@@ -35,11 +38,24 @@ void Report(benchmark::State& state, const PlannerStats& s, double cost, double 
   state.counters["solved"] = solved;
 }
 
-void Run(benchmark::State& state, Planner& planner) {
+// The obstacle-scaling table's problem with n grains (collision/obstacle_scaling.h),
+// built once per n (not timed).
+const PlanningSetup& Scattered(int n) {
+  static std::map<int, std::unique_ptr<PlanningSetup>>* setups =
+      new std::map<int, std::unique_ptr<PlanningSetup>>();
+  std::unique_ptr<PlanningSetup>& s = (*setups)[n];
+  if (s == nullptr) {
+    const Scenario forest = LoadScenario("data/scenarios/di_forest.json").value();
+    s = MakePlanningSetup(ObstacleScalingScenario(forest, n), {}).value();
+  }
+  return *s;
+}
+
+void Run(benchmark::State& state, Planner& planner, const PlanningSetup& setup = Forest()) {
   PlannerStats sum, last;
   double cost = 0, solved = 0;
   for (auto _ : state) {
-    PlannerResult r = planner.Solve(Forest().problem(), Termination{});
+    PlannerResult r = planner.Solve(setup.problem(), Termination{});
     last = r.stats;
     sum.total_s += r.stats.total_s;
     sum.segcost_s += r.stats.segcost_s;
@@ -86,10 +102,34 @@ void BM_KinoRrtStar(benchmark::State& state) {
   Run(state, planner);
 }
 
+// The obstacle-scaling table: fmt_pff_paper and fmt_pff (one batch, as
+// BM_FmtPff), 1000 samples, with range(0) random grains.
+void BM_FmtPffPaperScattered(benchmark::State& state) {
+  FmtStarOptions o = FmtStarOptions::Pff();
+  o.num_samples = 1000;
+  FmtStar planner(o);
+  Run(state, planner, Scattered(static_cast<int>(state.range(0))));
+  state.counters["obstacles"] = static_cast<double>(state.range(0));
+}
+
+void BM_FmtPffScattered(benchmark::State& state) {
+  FmtPffOptions o;
+  o.fmt.num_samples = 1000;
+  FmtPff planner(o);
+  Run(state, planner, Scattered(static_cast<int>(state.range(0))));
+  state.counters["obstacles"] = static_cast<double>(state.range(0));
+}
+
 BENCHMARK(BM_FmtPff)->Arg(500)->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FmtPffPaper)->Arg(500)->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fmt)->Arg(500)->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_KinoRrtStar)->Arg(500)->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FmtPffPaperScattered)
+    ->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Arg(100000)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FmtPffScattered)
+    ->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Arg(100000)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace kinoplan
