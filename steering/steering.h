@@ -74,7 +74,9 @@ class Steering {
 
   // costs[i] = SegCostPartial(from.col(i), to) for a batch of states stored
   // as the columns of `from` (state_dim x n). The default loops; learned
-  // steering evaluates its network once for the whole batch.
+  // steering evaluates its network once for the whole batch; the double
+  // integrator solves the batch's quartics in SIMD lanes (di::PffCostBatch,
+  // the scalar's results bit for bit).
   void SegCostPartialBatch(const Eigen::Ref<const Eigen::MatrixXd>& from,
                            const Eigen::Vector2d& to, Eigen::Ref<Eigen::VectorXd> costs) {
     KINOPLAN_CHECK(from.rows() == system().state_dim());
