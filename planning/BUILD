@@ -346,6 +346,8 @@ cc_binary(
     ],
     deps = [
         ":fmt_pff",
+        "//collision:obstacle_scaling",
+        "//collision:scenario",
         ":fmt_star",
         ":kino_rrt_star",
         ":planner_registry",

@@ -10,11 +10,14 @@
 #include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "benchmark/benchmark.h"
+#include "collision/obstacle_scaling.h"
+#include "collision/scenario.h"
 #include "planning/fmt_pff.h"
 #include "planning/fmt_star.h"
 #include "learning/car_model.h"
@@ -56,6 +59,19 @@ void Report(benchmark::State& state, const PlannerStats& s, double cost, double 
       s.segcost_evaluations > 0 ? 1e9 * s.segcost_s / s.segcost_evaluations : 0;
   state.counters["cost"] = cost;
   state.counters["solved"] = solved;
+}
+
+// The obstacle-scaling table's problem with n grains (collision/obstacle_scaling.h),
+// built once per n (not timed).
+const PlanningSetup& Scattered(int n) {
+  static std::map<int, std::unique_ptr<PlanningSetup>>* setups =
+      new std::map<int, std::unique_ptr<PlanningSetup>>();
+  std::unique_ptr<PlanningSetup>& s = (*setups)[n];
+  if (s == nullptr) {
+    const Scenario forest = LoadScenario("data/scenarios/di_forest.json").value();
+    s = MakePlanningSetup(ObstacleScalingScenario(forest, n), {}).value();
+  }
+  return *s;
 }
 
 void Run(benchmark::State& state, Planner& planner, const PlanningSetup& setup = Forest()) {
@@ -161,6 +177,24 @@ BENCHMARK_CAPTURE(BM_Car, fmt_pff_paper, "fmt_pff_paper")
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Car, fmt_pff, "fmt_pff")->Arg(1000)->Unit(benchmark::kMillisecond);
 
+// The obstacle-scaling table: fmt_pff_paper and fmt_pff (one batch, as
+// BM_FmtPff), 1000 samples, with range(0) random grains.
+void BM_FmtPffPaperScattered(benchmark::State& state) {
+  FmtStarOptions o = FmtStarOptions::Pff();
+  o.num_samples = 1000;
+  FmtStar planner(o);
+  Run(state, planner, Scattered(static_cast<int>(state.range(0))));
+  state.counters["obstacles"] = static_cast<double>(state.range(0));
+}
+
+void BM_FmtPffScattered(benchmark::State& state) {
+  FmtPffOptions o;
+  o.fmt.num_samples = 1000;
+  FmtPff planner(o);
+  Run(state, planner, Scattered(static_cast<int>(state.range(0))));
+  state.counters["obstacles"] = static_cast<double>(state.range(0));
+}
+
 BENCHMARK(BM_FmtPff)->Arg(500)->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FmtPffPaper)->Arg(500)->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fmt)->Arg(500)->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond);
@@ -170,6 +204,12 @@ BENCHMARK(BM_KinoRrtStarFirstSolution)
     ->Arg(160000)
     ->Arg(10000000)
     ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FmtPffPaperScattered)
+    ->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Arg(100000)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FmtPffScattered)
+    ->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Arg(100000)
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

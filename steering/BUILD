@@ -20,7 +20,13 @@ cc_library(
     name = "double_integrator_free_time",
     srcs = ["double_integrator_free_time.cc"],
     hdrs = ["double_integrator_free_time.h"],
-    deps = ["//base:check"],
+    # sqrt without errno (the results are IEEE sqrt either way): lets the
+    # compiler use the vector sqrt in the batched solver's set-up.
+    copts = ["-fno-math-errno"],
+    deps = [
+        "//base:check",
+        "//third_party:absl_base",
+    ],
 )
 
 # A linear-control double-integrator arc: u(t), x(t), sampling.
@@ -54,7 +60,9 @@ cc_library(
     deps = [
         ":double_integrator_arc",
         ":double_integrator_free_time",
+        "//base:check",
         "//dynamics:double_integrator",
+        "//third_party:absl_base",
         "//third_party:eigen",
     ],
 )
