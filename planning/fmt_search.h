@@ -60,6 +60,7 @@ class FmtSearch {
   // z = start; repeat: expand z; open += new nodes, close z, z = least-cost
   // open node; until the goal is a node, open is empty or time is up.
   void Run() {
+    tree_.Reserve(samples_.size());
     node_of_[SampleSet::kStart] = tree_.AddRoot(*problem_.system, problem_.start);
     status_[SampleSet::kStart] = Status::kOpen;
     int z = SampleSet::kStart;

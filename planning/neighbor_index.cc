@@ -73,13 +73,25 @@ void NeighborIndex::Radius(const Eigen::Vector2d& query, double r,
   // clamping the query range the same way keeps them reachable.
   const int x0 = CellX(query.x() - r), x1 = CellX(query.x() + r);
   const int y0 = CellY(query.y() - r), y1 = CellY(query.y() + r);
+  // Room for every point of the block, then a branch-free scan (the
+  // distance test is a coin flip for the branch predictor): each id is
+  // written and kept only when within r.
+  size_t block = 0;
+  for (int cy = y0; cy <= y1; ++cy) {
+    for (int cx = x0; cx <= x1; ++cx) block += Cell(cx, cy).size();
+  }
+  out->resize(block);
+  int* o = out->data();
+  size_t kept = 0;
   for (int cy = y0; cy <= y1; ++cy) {
     for (int cx = x0; cx <= x1; ++cx) {
       for (const Item& it : Cell(cx, cy)) {
-        if ((it.p - query).squaredNorm() <= r2) out->push_back(it.id);
+        o[kept] = it.id;
+        kept += (it.p - query).squaredNorm() <= r2;
       }
     }
   }
+  out->resize(kept);
   std::sort(out->begin(), out->end());
 }
 

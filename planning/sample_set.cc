@@ -65,7 +65,10 @@ SampleNeighborhoods::SampleNeighborhoods(const CollisionChecker& workspace,
 
 const std::vector<int>& SampleNeighborhoods::Near(int i) {
   if (!done_[i]) {
-    index_.Radius(samples_.position(i), r_, &near_[i]);
+    // Into the reused scratch, then one exact-size copy: growing near_[i] by
+    // push_back cost ~7 allocations per neighbourhood.
+    index_.Radius(samples_.position(i), r_, &scratch_);
+    near_[i].assign(scratch_.begin(), scratch_.end());
     done_[i] = 1;
   }
   return near_[i];

@@ -83,6 +83,7 @@ class SampleNeighborhoods {
   CountedNeighborIndex index_;
   std::vector<std::vector<int>> near_;
   std::vector<char> done_;
+  std::vector<int> scratch_;  // the last query's answer (capacity reused)
 };
 
 }  // namespace kinoplan

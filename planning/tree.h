@@ -57,6 +57,9 @@ class Tree {
   // region).
   void MoveLeaf(const System& system, int node, int new_parent, Edge edge);
 
+  // Room for `nodes` nodes without reallocating (moving) the node array.
+  void Reserve(int nodes) { nodes_.reserve(nodes); }
+
   int size() const { return static_cast<int>(nodes_.size()); }
   bool empty() const { return nodes_.empty(); }
   const TreeNode& node(int i) const { return nodes_[i]; }
