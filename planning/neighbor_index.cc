@@ -46,6 +46,9 @@ void NeighborIndex::Regrid(double cell_size) {
   for (const std::vector<Item>& c : old) {
     for (const Item& it : c) cells_[CellY(it.p.y()) * nx_ + CellX(it.p.x())].push_back(it);
   }
+  for (std::vector<Item>& c : cells_) {  // keep every cell sorted by id
+    std::stable_sort(c.begin(), c.end(), [](const Item& a, const Item& b) { return a.id < b.id; });
+  }
 }
 
 int NeighborIndex::CellX(double x) const {
@@ -60,7 +63,15 @@ int NeighborIndex::CellY(double y) const {
 
 void NeighborIndex::Insert(int id, const Eigen::Vector2d& position) {
   KINOPLAN_CHECK(position.allFinite());
-  cells_[CellY(position.y()) * nx_ + CellX(position.x())].push_back({id, position});
+  // Each cell stays sorted by id (callers insert ascending ids: push_back).
+  std::vector<Item>& c = cells_[CellY(position.y()) * nx_ + CellX(position.x())];
+  if (c.empty() || c.back().id <= id) {
+    c.push_back({id, position});
+  } else {
+    c.insert(std::upper_bound(c.begin(), c.end(), id,
+                              [](int v, const Item& it) { return v < it.id; }),
+             Item{id, position});
+  }
   ++count_;
 }
 
@@ -80,19 +91,50 @@ void NeighborIndex::Radius(const Eigen::Vector2d& query, double r,
   for (int cy = y0; cy <= y1; ++cy) {
     for (int cx = x0; cx <= x1; ++cx) block += Cell(cx, cy).size();
   }
-  out->resize(block);
+  // Twice the room: the second half is the merge buffer.
+  out->resize(2 * block);
   int* o = out->data();
   size_t kept = 0;
+  // Each cell's kept ids are an ascending run (cells are sorted by id).
+  constexpr int kMaxRuns = 16;
+  size_t bound[kMaxRuns + 1];
+  int runs = 0;
+  const int cells = (x1 - x0 + 1) * (y1 - y0 + 1);
   for (int cy = y0; cy <= y1; ++cy) {
     for (int cx = x0; cx <= x1; ++cx) {
+      if (cells <= kMaxRuns) bound[runs++] = kept;
       for (const Item& it : Cell(cx, cy)) {
         o[kept] = it.id;
         kept += (it.p - query).squaredNorm() <= r2;
       }
     }
   }
+  if (cells > kMaxRuns) {
+    out->resize(kept);
+    std::sort(out->begin(), out->end());
+    return;
+  }
+  bound[runs] = kept;
+  // Bottom-up merge of the runs, ping-ponging between the two halves.
+  int* src = o;
+  int* dst = o + block;
+  while (runs > 1) {
+    int m = 0;
+    for (int j = 0; j < runs; j += 2) {
+      const size_t b = bound[j], e = bound[std::min(j + 2, runs)];
+      if (j + 1 < runs) {
+        std::merge(src + b, src + bound[j + 1], src + bound[j + 1], src + e, dst + b);
+      } else {
+        std::copy(src + b, src + e, dst + b);
+      }
+      bound[m++] = b;
+    }
+    bound[m] = kept;
+    runs = m;
+    std::swap(src, dst);
+  }
+  if (src != o) std::copy(src, src + kept, o);
   out->resize(kept);
-  std::sort(out->begin(), out->end());
 }
 
 int NeighborIndex::Nearest(const Eigen::Vector2d& query) const {

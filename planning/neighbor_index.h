@@ -12,7 +12,9 @@
 // query's cell, so with cell = r it is the 3x3 block: O(points in the block),
 // independent of the total number of points. Positions outside the box are
 // clamped to its border cells (still found, just in a border cell).
-// Results are sorted by id so that planners iterate them deterministically.
+// Results are sorted by id so that planners iterate them deterministically:
+// every cell is kept sorted by id (O(1) for ascending inserts, the planners'
+// case), so a query merges the block's per-cell runs instead of sorting.
 // The answers never depend on the cell size (only their cost does), so a
 // caller whose query radius shrinks as it inserts (RRT*) may Regrid at will.
 #ifndef KINOPLAN_PLANNING_NEIGHBOR_INDEX_H_

@@ -89,6 +89,33 @@ TEST(NeighborIndex, RegridKeepsEveryAnswer) {
   EXPECT_EQ(regridded.size(), 3000);
 }
 
+TEST(NeighborIndex, IdsInsertedInAnyOrderComeOutAscending) {
+  // Cells are kept sorted by id (the query merges their runs): inserts in a
+  // shuffled order, with regrids between them, give the brute-force answer.
+  Rng rng(11);
+  const int n = 1500;
+  std::vector<Eigen::Vector2d> pts(n);
+  for (Eigen::Vector2d& p : pts) p = {UniformIn(&rng, 0, 10), UniformIn(&rng, 0, 10)};
+  std::vector<int> order(n);
+  for (int i = 0; i < n; ++i) order[i] = i;
+  std::shuffle(order.begin(), order.end(), std::mt19937(3));
+  NeighborIndex index({0, 0}, {10, 10}, 2.0);
+  std::vector<Eigen::Vector2d> inserted(n, Eigen::Vector2d::Constant(1e9));
+  for (int k = 0; k < n; ++k) {
+    index.Insert(order[k], pts[order[k]]);
+    inserted[order[k]] = pts[order[k]];
+    if (k == n / 3) index.Regrid(0.7);
+    if (k % 50 == 0 || k == n - 1) {
+      const Eigen::Vector2d q(UniformIn(&rng, 0, 10), UniformIn(&rng, 0, 10));
+      for (double r : {0.5, 1.5, 3.0}) {
+        std::vector<int> got;
+        index.Radius(q, r, &got);
+        EXPECT_EQ(got, BruteRadius(inserted, q, r)) << "after " << k + 1 << " r " << r;
+      }
+    }
+  }
+}
+
 TEST(NeighborIndex, EmptyAndExactBoundary) {
   NeighborIndex index({0, 0}, {1, 1}, 0.5);
   EXPECT_EQ(index.Nearest({0.5, 0.5}), -1);
