@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# usage: plan_check.sh PLAN_BINARY OUT.txt (cwd = a checkout): /work/baseline/run.sh with fmt_pff_paper added and
+# usage: plan_check.sh PLAN_BINARY OUT.txt (cwd = a checkout): the team's baseline script (every planner, 2 sample counts, 2 radii, 3 seeds) with fmt_pff_paper added and
 # the refinement's time_s dropped from the hash as well (run.sh's hash keeps it, so two runs of one binary differ)
 set -u
 bin=$1; outf=$2; : > "$outf"
