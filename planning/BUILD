@@ -176,6 +176,21 @@ cc_library(
 )
 
 cc_library(
+    name = "velocity_descent",
+    srcs = ["velocity_descent.cc"],
+    hdrs = ["velocity_descent.h"],
+    deps = [
+        ":connect",
+        ":planner",
+        ":problem",
+        ":tree",
+        "//base:check",
+        "//third_party:absl_status",
+        "//third_party:absl_strings",
+    ],
+)
+
+cc_library(
     name = "fmt_pff",
     srcs = ["fmt_pff.cc"],
     hdrs = ["fmt_pff.h"],
@@ -192,6 +207,7 @@ cc_library(
         ":refine",
         ":sample_set",
         ":sampler",
+        ":velocity_descent",
         "//third_party:absl_status",
         "//third_party:absl_strings",
     ],
@@ -599,6 +615,27 @@ cc_test(
         ":sample_set",
         ":setup",
         ":solution_check",
+        "//third_party:gtest_main",
+    ],
+)
+
+cc_test(
+    name = "velocity_descent_test",
+    size = "small",
+    srcs = ["velocity_descent_test.cc"],
+    data = [
+        "//data:scenarios",
+        "testdata/di_open.json",
+    ],
+    deps = [
+        ":connect",
+        ":edge_checker",
+        ":fmt_star",
+        ":goal_region",
+        ":sample_set",
+        ":setup",
+        ":solution_check",
+        ":velocity_descent",
         "//third_party:gtest_main",
     ],
 )

@@ -44,8 +44,10 @@ class Search {
  public:
   Search(const PlanningProblem& problem, const ConnectTarget& goal, double radius,
          double cost_bound, const internal::Deadline& deadline, Connector* connect,
-         PlannerStats* stats, Tree* tree, int goal_node, bool path_only, bool through_states)
+         PlannerStats* stats, Tree* tree, int goal_node, bool path_only, bool through_states,
+         const RewireMilestone* milestone)
       : problem_(problem),
+        milestone_(milestone),
         goal_(goal),
         radius_(radius),
         bound_(cost_bound),
@@ -96,6 +98,10 @@ class Search {
         break;
       }
       deadline_.Progress("rewiring", ++pops, 0);
+      if (milestone_ != nullptr && deadline_.elapsed_s() > milestone_->at_s) {
+        milestone_->fn();
+        milestone_ = nullptr;
+      }
       Entry e = heap_.top();
       heap_.pop();
       if (settled_[e.to]) continue;
@@ -281,6 +287,7 @@ class Search {
   }
 
   const PlanningProblem& problem_;
+  const RewireMilestone* milestone_;  // nullptr once called
   const ConnectTarget goal_;
   const double radius_, bound_;
   const internal::Deadline& deadline_;
@@ -310,14 +317,15 @@ ExactRewireOutcome ExactRewire(const PlanningProblem& problem, const ConnectTarg
                                double radius, double cost_bound,
                                const internal::Deadline& deadline, Connector* connect,
                                PlannerStats* stats, Tree* tree, int goal_node,
-                               bool path_only, bool through_states) {
+                               bool path_only, bool through_states,
+                               const RewireMilestone* milestone) {
   KINOPLAN_CHECK(problem.steering->supports_full()) << "the exact rewire needs SteerFull";
   KINOPLAN_CHECK(radius > 0);
   KINOPLAN_CHECK(goal.goal);
   KINOPLAN_CHECK(goal_node > 0 && goal_node < tree->size());
   KINOPLAN_CHECK(tree->node(goal_node).children.empty()) << "the goal must be a leaf";
   return Search(problem, goal, radius, cost_bound, deadline, connect, stats, tree, goal_node,
-                path_only, through_states)
+                path_only, through_states, milestone)
       .Run();
 }
 

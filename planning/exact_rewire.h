@@ -45,6 +45,7 @@
 #define KINOPLAN_PLANNING_EXACT_REWIRE_H_
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 
 #include "planning/connect.h"
@@ -63,6 +64,14 @@ struct ExactRewireOutcome {
   int64_t reparented = 0;  // path nodes that got a new edge (goal included)
 };
 
+// An optional call during a pass: `fn` runs once, before the first pop
+// after the deadline's clock passes `at_s` (fmt_pff.h's deviation 9: the
+// deferred first report). Not called when the pass ends earlier.
+struct RewireMilestone {
+  double at_s = std::numeric_limits<double>::infinity();
+  std::function<void()> fn;
+};
+
 // `goal` is the goal's connect target (goal = true); `goal_node` a leaf of
 // `tree` reached through the tree; radius > 0; problem.steering must
 // supports_full(). `connect` counts into `stats` (the same stats).
@@ -73,7 +82,8 @@ ExactRewireOutcome ExactRewire(const PlanningProblem& problem, const ConnectTarg
                                double radius, double cost_bound,
                                const internal::Deadline& deadline, Connector* connect,
                                PlannerStats* stats, Tree* tree, int goal_node,
-                               bool path_only = false, bool through_states = false);
+                               bool path_only = false, bool through_states = false,
+                               const RewireMilestone* milestone = nullptr);
 
 }  // namespace kinoplan
 

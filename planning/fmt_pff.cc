@@ -16,6 +16,7 @@
 #include "planning/goal_region.h"
 #include "planning/sample_set.h"
 #include "planning/sampler.h"
+#include "planning/velocity_descent.h"
 
 namespace kinoplan {
 namespace {
@@ -54,6 +55,15 @@ absl::Status FmtPffOptions::Validate() const {
   if (!(rewire_radius > 0) || !std::isfinite(rewire_radius)) {
     return absl::InvalidArgumentError(
         absl::StrCat("fmt_pff.rewire_radius: must be finite and > 0, got ", rewire_radius));
+  }
+  if (!(first_report_wait >= 0) || !std::isfinite(first_report_wait)) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "fmt_pff.first_report_wait: must be finite and >= 0, got ", first_report_wait));
+  }
+  if (velocity_descent) {
+    if (absl::Status s = descent.Validate(); !s.ok()) {
+      return absl::InvalidArgumentError(absl::StrCat("fmt_pff.descent: ", s.message()));
+    }
   }
   if (max_samples < fmt.num_samples) {
     return absl::InvalidArgumentError(absl::StrCat("fmt_pff.max_samples: must be >= ",
@@ -199,21 +209,43 @@ class PffBatches {
     if (fmt_cost < best_ && !defer) Log(b->anytime.front().time_s, fmt_cost);
     if (!rewire_) return fmt_cost;
     Connector connect(problem_, fmt_.steer_tolerance, fmt_.collision_resolution_s, &b->stats);
-    // One pass, pruned by the best cost known; its solution logged.
-    auto pass = [&](bool path_only, bool through_states) {
+    // One pass, pruned by the best cost known, then the velocity descent
+    // (deviation 8); the solution logged when it improved (and `log`).
+    auto pass = [&](bool path_only, bool through_states, bool log,
+                    const RewireMilestone* milestone) {
       const double before = b->tree.node(b->goal_node).cost;
-      const ExactRewireOutcome o =
-          ExactRewire(problem_, samples_.Target(SampleSet::kGoal), o_.rewire_radius,
-                      std::min(best_, before) * (1 + 1e-9), deadline_, &connect, &b->stats,
-                      &b->tree, b->goal_node, path_only, through_states);
+      const ExactRewireOutcome o = ExactRewire(
+          problem_, samples_.Target(SampleSet::kGoal), o_.rewire_radius,
+          std::min(best_, before) * (1 + 1e-9), deadline_, &connect, &b->stats, &b->tree,
+          b->goal_node, path_only, through_states, milestone);
       b->stats.rewires += o.reparented;
-      if (o.improved) Log(deadline_.elapsed_s(), b->tree.node(b->goal_node).cost);
+      bool improved = o.improved;
+      if (o_.velocity_descent && !o.timed_out) {
+        improved |= DescendPathVelocities(problem_, samples_.Target(SampleSet::kGoal),
+                                          o_.descent, deadline_, &connect, &b->tree,
+                                          b->goal_node)
+                        .improved;
+      }
+      if (improved && log) Log(deadline_.elapsed_s(), b->tree.node(b->goal_node).cost);
     };
-    // Under a time limit, batch 0's cheap passes first (deviations 4 and 5).
-    if (early) pass(/*path_only=*/true, o_.through_states);
-    if (defer) Log(deadline_.elapsed_s(), b->tree.node(b->goal_node).cost);
-    if (early && o_.through_states) pass(/*path_only=*/false, /*through_states=*/false);
-    pass(/*path_only=*/false, o_.through_states);
+    auto log_now = [&] { Log(deadline_.elapsed_s(), b->tree.node(b->goal_node).cost); };
+    // Under a time limit, batch 0's cheap passes first (deviations 4 and 5);
+    // the first report after the path pass (deviation 6), or after the plain
+    // full pass when that ends within first_report_wait (deviation 9).
+    const bool wait = defer && o_.through_states && o_.first_report_wait > 0;
+    if (early) pass(/*path_only=*/true, o_.through_states, /*log=*/!wait, nullptr);
+    if (defer && !wait) log_now();
+    if (early && o_.through_states) {
+      RewireMilestone milestone;
+      if (wait) {
+        milestone.at_s = deadline_.elapsed_s() * (1 + o_.first_report_wait);
+        milestone.fn = log_now;
+      }
+      pass(/*path_only=*/false, /*through_states=*/false, /*log=*/true,
+           wait ? &milestone : nullptr);
+      if (wait) log_now();  // no-op when the pass logged lower or the milestone fired
+    }
+    pass(/*path_only=*/false, o_.through_states, /*log=*/true, nullptr);
     return b->tree.node(b->goal_node).cost;
   }
 

@@ -167,6 +167,7 @@
 #include "planning/planner.h"
 #include "planning/problem.h"
 #include "planning/refine.h"
+#include "planning/velocity_descent.h"
 
 namespace kinoplan {
 
@@ -192,6 +193,16 @@ struct FmtPffOptions {
   bool direct_first = true;
   // Deviation 5: through states in the rewire passes (exact_rewire.h).
   bool through_states = true;
+  // Deviation 9: with report_after_path_rewire and through_states, the first
+  // report waits for the plain full pass of batch 0 while it runs no longer
+  // than this fraction of the time to the path pass's end (then the path
+  // pass's solution is logged and the pass goes on); 0 = deviation 6 alone.
+  // The plan is the same either way. Finite, >= 0.
+  double first_report_wait = 0.25;
+  // Deviation 8: velocity descent along the solution path after every
+  // rewire pass (velocity_descent.h; only with deviation 2).
+  bool velocity_descent = true;
+  VelocityDescentOptions descent;
   // Anytime batches stop before n would exceed this; >= fmt.num_samples.
   int max_samples = 1 << 22;
   // Refine each new best solution (every batch whose solution beats the

@@ -77,10 +77,28 @@ TEST_P(FmtPffTest, RewireNeverCostsMoreThanTheSameTree) {
   }
 }
 
+// Deviation 8: with the velocity descent after each rewire pass the plan is
+// at most as costly as with the passes alone on the shipped worlds (seeds
+// 1-3; not an invariant: the later passes' through states depend on the
+// graph, which the descended chain enlarges), and passes the check.
+TEST_P(FmtPffTest, VelocityDescentNeverCostsMoreThanThePassesAlone) {
+  auto s = Setup();
+  for (uint64_t seed : {1, 2, 3}) {
+    FmtPffOptions off = Options(500, seed);
+    off.velocity_descent = false;
+    const PlannerResult a = FmtPff(off).Solve(s->problem(), {});
+    const PlannerResult b = FmtPff(Options(500, seed)).Solve(s->problem(), {});
+    ASSERT_TRUE(a.solved()) << a.message;
+    ExpectChecked(*s, b);
+    EXPECT_LE(b.cost, a.cost * (1 + 1e-9)) << seed;
+  }
+}
+
 TEST_P(FmtPffTest, BatchesAreMonotoneCheckedAndDeterministic) {
   auto s = Setup();
   FmtPffOptions o = Options(250, 1);
   o.max_samples = 1000;  // batches 250, 500, 1000 within a limit never reached
+  o.first_report_wait = 0.0;  // deviation 6 alone (9 makes the first entry timing-dependent)
   const PlannerResult a = FmtPff(o).Solve(s->problem(), Limit(1000));
   ExpectChecked(*s, a);
   EXPECT_EQ(a.stats.samples, 1000);
@@ -106,6 +124,19 @@ TEST_P(FmtPffTest, BatchesAreMonotoneCheckedAndDeterministic) {
     EXPECT_EQ(c.anytime.front().cost, first.anytime.front().cost);
     ASSERT_GE(c.anytime.size(), 2u);
     EXPECT_EQ(a.anytime.front().cost, c.anytime[1].cost) << "the path pass improves on both";
+    // Deviation 9, waiting without end for batch 0's plain full pass: the
+    // same plan; the log is deviation 6's with the path pass's entry
+    // dropped when the plain pass logged below it.
+    FmtPffOptions wait = o;
+    wait.first_report_wait = 1e9;
+    const PlannerResult d = FmtPff(wait).Solve(s->problem(), Limit(1000));
+    ExpectSamePlan(a, d);
+    const size_t dropped = a.anytime.size() - d.anytime.size();
+    ASSERT_LE(dropped, 1u);
+    for (size_t i = 0; i < d.anytime.size(); ++i) {
+      EXPECT_EQ(d.anytime[i].cost, a.anytime[i + dropped].cost) << i;
+      EXPECT_EQ(d.anytime[i].iteration, a.anytime[i + dropped].iteration) << i;
+    }
   } else {
     EXPECT_EQ(first.status, PlannerStatus::kNoSolution) << first.message;
     EXPECT_GT(a.anytime.front().iteration, first.anytime.empty() ? 0 : 1);
@@ -230,6 +261,13 @@ TEST(FmtPffOptions, BadOptionsNameTheField) {
   o.refine = true;
   o.refine_options.retries = -1;
   EXPECT_NE(o.Validate().message().find("fmt_pff.refine_options"), std::string::npos);
+  o = FmtPffOptions{};
+  o.first_report_wait = -1;
+  EXPECT_NE(o.Validate().message().find("fmt_pff.first_report_wait"), std::string::npos);
+  o = FmtPffOptions{};
+  o.descent.max_sweeps = 0;
+  EXPECT_NE(o.Validate().message().find("fmt_pff.descent: velocity_descent.max_sweeps"),
+            std::string::npos);
   EXPECT_TRUE(FmtPffOptions{}.Validate().ok());
 }
 
