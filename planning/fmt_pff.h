@@ -156,6 +156,30 @@
 //   within 2 m of the path (exact_rewire's graph restricted to that
 //   corridor) after the path pass: no clear change at the first points on
 //   the 17 worlds that still missed (0.1 s runs at load 13; within noise).
+// Deviation from Algorithm 1 (8), velocity descent along the solution path
+//   (only with deviation 2; velocity_descent): after every rewire pass, the
+//   velocities at the solution path's intermediate nodes move (positions
+//   fixed, planning/velocity_descent.h: per node a compass search on the
+//   two TPBVP edges' cost, then both edges steered and checked, sweeps along
+//   the path); a moved stretch becomes new tree nodes. Why: the passes only
+//   choose among the states the tree (and one through state per node)
+//   offers; the path's speed profile is then still that of states chosen
+//   edge by edge. Never worse than the pass's path (each move lowers the
+//   true cost of two valid edges; tested), ~1,000 SegCost and ~30 steer
+//   calls per descent. Measured (fixed n = 250, seeds 1-2, di_forest):
+//   12.82 -> 12.44, 14.40 -> 13.37; in compare (50 random worlds of
+//   generator seed 11, --seeds=5 --time_limit=0.2, back to back): MEASURED_8.
+// Deviation from Algorithm 1 (9), the first report waits for batch 0's
+//   plain full pass (only with a time limit, deviations 6 and 5;
+//   first_report_wait): the path pass's solution is not logged at once; the
+//   plain full pass (without through states) runs, and its solution is the
+//   first entry when it ends within first_report_wait x the time to the path
+//   pass's end; else the path pass's solution is logged at that moment
+//   (exact_rewire.h's RewireMilestone) and the pass goes on. The plan is
+//   unchanged (tested). Why: on open worlds the plain pass often takes
+//   well under a millisecond and cuts the path pass's cost by 5-20 % (env_003
+//   of generator seed 11, seed 2: 14.62 at 25.1 ms -> 11.39 at 25.5 ms), and
+//   compare's first point took the path pass's. Measured: MEASURED_9.
 #ifndef KINOPLAN_PLANNING_FMT_PFF_H_
 #define KINOPLAN_PLANNING_FMT_PFF_H_
 
