@@ -22,12 +22,15 @@
 //    (deviation 2, planning/exact_rewire.h) on T_b with through states
 //    (deviation 5), pruned with the best cost known over all batches (batch
 //    0 under a time limit: a path-only pass and a pass without through
-//    states first, deviations 4 and 5);
+//    states first, deviations 4 and 5), each pass followed by the velocity
+//    descent along its solution path (deviation 8, planning/velocity_descent.h);
 //  - the best solution is kept; each improvement is logged in
 //    result.anytime (time on Solve()'s clock, iteration = FMT expansions
 //    summed over the batches so far, cost): the FMT solution of a batch when
 //    it beats the best so far (batch 0 under a time limit: not by itself,
-//    deviation 6), then the rewired ones (path-only, full) when lower still;
+//    deviation 6; the path pass's only when the plain full pass takes too
+//    long, deviation 9), then the rewired ones (path-only, full) when lower
+//    still;
 //  - with `refine`, the batch's (rewired) solution, when it is the new best,
 //    refined (RefinePlan); its refined cost logged when it is lower than
 //    every cost logged before, and the best refinement kept in
@@ -167,8 +170,11 @@
 //   edge by edge. Never worse than the pass's path (each move lowers the
 //   true cost of two valid edges; tested), ~1,000 SegCost and ~30 steer
 //   calls per descent. Measured (fixed n = 250, seeds 1-2, di_forest):
-//   12.82 -> 12.44, 14.40 -> 13.37; in compare (50 random worlds of
-//   generator seed 11, --seeds=5 --time_limit=0.2, back to back): MEASURED_8.
+//   12.82 -> 12.44, 14.40 -> 13.37; compare's claim (fmt_pff <= Kino-RRT* at
+//   every fmt_pff point; 50 random worlds of generator seed 11, --seeds=5
+//   --time_limit=0.2, variants one after the other at load 3-5;
+//   docs/results/issue9/dev9/ablation/): 35 -> 41 of 50 worlds; di_forest
+//   (rule, 10 seeds, 0.5 s): first point 0.963 -> 1.045.
 // Deviation from Algorithm 1 (9), the first report waits for batch 0's
 //   plain full pass (only with a time limit, deviations 6 and 5;
 //   first_report_wait): the path pass's solution is not logged at once; the
@@ -179,7 +185,13 @@
 //   unchanged (tested). Why: on open worlds the plain pass often takes
 //   well under a millisecond and cuts the path pass's cost by 5-20 % (env_003
 //   of generator seed 11, seed 2: 14.62 at 25.1 ms -> 11.39 at 25.5 ms), and
-//   compare's first point took the path pass's. Measured: MEASURED_9.
+//   compare's first point took the path pass's. Measured (as for deviation
+//   8): 41 -> 45 of 50 worlds with a wait of 0.25 (0.5: 46, 1.0: 47, but
+//   then di_walls (rule) lost its first point in 3 of 3 repeats, 0.980-0.989:
+//   there the plain pass takes 2-3x the path pass). Also measured and
+//   rejected: a two-edge first solution start -> sample -> goal through
+//   batch 0's 16 cheapest obstacle-free candidates (velocity descended):
+//   47 -> 40 of 50 (its early costs lose to Kino-RRT*'s).
 #ifndef KINOPLAN_PLANNING_FMT_PFF_H_
 #define KINOPLAN_PLANNING_FMT_PFF_H_
 
