@@ -109,6 +109,8 @@ class PffBatches {
                                        .norm())),
         batches_(std::isfinite(termination.time_limit_s)),
         rewire_(options.exact_rewire && problem.steering->supports_full()),
+        descend_(options.velocity_descent &&
+                 (batches_ || options.descent_without_time_limit)),
         refine_checker_(options.refine_checker != nullptr ? *options.refine_checker
                                                           : *problem.collision),
         samples_(problem, goal_target),
@@ -220,7 +222,7 @@ class PffBatches {
           b->goal_node, path_only, through_states, milestone);
       b->stats.rewires += o.reparented;
       bool improved = o.improved;
-      if (o_.velocity_descent && !o.timed_out) {
+      if (descend_ && !o.timed_out) {
         improved |= DescendPathVelocities(problem_, samples_.Target(SampleSet::kGoal),
                                           o_.descent, deadline_, &connect, &b->tree,
                                           b->goal_node)
@@ -328,6 +330,7 @@ class PffBatches {
   const double cap_and_diagonal_;
   const bool batches_;
   const bool rewire_;
+  const bool descend_;  // deviation 8 in this run
   const CollisionChecker& refine_checker_;
   SampleSet samples_;
   Rng rng_;

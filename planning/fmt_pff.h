@@ -160,21 +160,33 @@
 //   corridor) after the path pass: no clear change at the first points on
 //   the 17 worlds that still missed (0.1 s runs at load 13; within noise).
 // Deviation from Algorithm 1 (8), velocity descent along the solution path
-//   (only with deviation 2; velocity_descent): after every rewire pass, the
-//   velocities at the solution path's intermediate nodes move (positions
-//   fixed, planning/velocity_descent.h: per node a compass search on the
-//   two TPBVP edges' cost, then both edges steered and checked, sweeps along
-//   the path); a moved stretch becomes new tree nodes. Why: the passes only
+//   (only with deviation 2 and a time limit, or descent_without_time_limit;
+//   velocity_descent): after every rewire pass, the velocities at the
+//   solution path's intermediate nodes move (positions fixed,
+//   planning/velocity_descent.h: per node a compass search on the two TPBVP
+//   edges' cost, then both edges steered and checked, sweeps along the
+//   path); a moved stretch becomes new tree nodes. Why: the passes only
 //   choose among the states the tree (and one through state per node)
 //   offers; the path's speed profile is then still that of states chosen
 //   edge by edge. Never worse than the pass's path (each move lowers the
 //   true cost of two valid edges; tested), ~1,000 SegCost and ~30 steer
-//   calls per descent. Measured (fixed n = 250, seeds 1-2, di_forest):
-//   12.82 -> 12.44, 14.40 -> 13.37; compare's claim (fmt_pff <= Kino-RRT* at
+//   calls per descent. Measured: compare's claim (fmt_pff <= Kino-RRT* at
 //   every fmt_pff point; 50 random worlds of generator seed 11, --seeds=5
 //   --time_limit=0.2, variants one after the other at load 3-5;
 //   docs/results/issue9/dev9/ablation/): 35 -> 41 of 50 worlds; di_forest
-//   (rule, 10 seeds, 0.5 s): first point 0.963 -> 1.045.
+//   (rule, 10 seeds, 0.5 s): first point 0.963 -> 1.045. In fixed-n runs
+//   (descent_without_time_limit; the 50 worlds, 10 seeds, n = 250 ... 2000)
+//   it lowers the geo-mean at every n (11.16 / 11.09 / 11.05 / 11.02 ->
+//   11.10 / 11.04 / 11.01 / 10.98; di_forest medians 14.66 / 13.46 / 12.58 /
+//   12.39 -> 14.29 / 12.80 / 12.41 / 12.25, di_walls 25.64 / 24.78 / 24.25 /
+//   24.09 -> 24.91 / 24.09 / 23.78 / 23.61) but more at small n than at
+//   large (its paths there have few nodes, 2-edge paths on env_015), so 4 of
+//   150 doublings of a world's median rise by more than 1 % (worst x1.021)
+//   against 0 of 150 without: off by default in fixed-n runs, where the
+//   budget is n, so that more samples never give a costlier median plan
+//   (docs/results/issue9/dev9/fixed_n_with_descent/). Tried: more sweeps
+//   (20, min gain 1e-4) and scaling windows of velocities together: no
+//   change at n = 2000 on the three worlds that rose.
 // Deviation from Algorithm 1 (9), the first report waits for batch 0's
 //   plain full pass (only with a time limit, deviations 6 and 5;
 //   first_report_wait): the path pass's solution is not logged at once; the
@@ -236,8 +248,12 @@ struct FmtPffOptions {
   // The plan is the same either way. Finite, >= 0.
   double first_report_wait = 0.25;
   // Deviation 8: velocity descent along the solution path after every
-  // rewire pass (velocity_descent.h; only with deviation 2).
+  // rewire pass (velocity_descent.h; only with deviation 2), under a time
+  // limit; also in fixed-n runs with descent_without_time_limit (lower
+  // costs at every n, but the medians of small n fall more than those of
+  // large n: see deviation 8's note).
   bool velocity_descent = true;
+  bool descent_without_time_limit = false;
   VelocityDescentOptions descent;
   // Anytime batches stop before n would exceed this; >= fmt.num_samples.
   int max_samples = 1 << 22;

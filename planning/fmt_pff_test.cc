@@ -77,20 +77,26 @@ TEST_P(FmtPffTest, RewireNeverCostsMoreThanTheSameTree) {
   }
 }
 
-// Deviation 8: with the velocity descent after each rewire pass the plan is
-// at most as costly as with the passes alone on the shipped worlds (seeds
-// 1-3; not an invariant: the later passes' through states depend on the
-// graph, which the descended chain enlarges), and passes the check.
+// Deviation 8 (in a fixed-n run only with descent_without_time_limit): with
+// the velocity descent after each rewire pass the plan is at most as costly
+// as with the passes alone on the shipped worlds (seeds 1-3; not an
+// invariant: the later passes' through states depend on the graph, which
+// the descended chain enlarges), and passes the check.
 TEST_P(FmtPffTest, VelocityDescentNeverCostsMoreThanThePassesAlone) {
   auto s = Setup();
   for (uint64_t seed : {1, 2, 3}) {
-    FmtPffOptions off = Options(500, seed);
-    off.velocity_descent = false;
-    const PlannerResult a = FmtPff(off).Solve(s->problem(), {});
-    const PlannerResult b = FmtPff(Options(500, seed)).Solve(s->problem(), {});
+    FmtPffOptions on = Options(500, seed);
+    on.descent_without_time_limit = true;
+    const PlannerResult a = FmtPff(Options(500, seed)).Solve(s->problem(), {});
+    const PlannerResult b = FmtPff(on).Solve(s->problem(), {});
     ASSERT_TRUE(a.solved()) << a.message;
     ExpectChecked(*s, b);
     EXPECT_LE(b.cost, a.cost * (1 + 1e-9)) << seed;
+    // Without a time limit and without the option, the descent is off: the
+    // plan is the one without it, bit for bit.
+    FmtPffOptions off = Options(500, seed);
+    off.velocity_descent = false;
+    ExpectSamePlan(a, FmtPff(off).Solve(s->problem(), {}));
   }
 }
 
