@@ -598,6 +598,22 @@ sh_test(
     data = [":refine_benchmark"],
 )
 
+cc_library(
+    name = "tree_testing",
+    testonly = True,
+    srcs = ["tree_testing.cc"],
+    hdrs = ["tree_testing.h"],
+    deps = [
+        ":edge_checker",
+        ":fmt_star",
+        ":planner",
+        ":problem",
+        ":setup",
+        ":solution_check",
+        "//third_party:gtest",
+    ],
+)
+
 cc_test(
     name = "exact_rewire_test",
     size = "small",
@@ -615,6 +631,7 @@ cc_test(
         ":sample_set",
         ":setup",
         ":solution_check",
+        ":tree_testing",
         "//third_party:gtest_main",
     ],
 )
@@ -636,6 +653,7 @@ cc_test(
         ":setup",
         ":solution_check",
         ":velocity_descent",
+        ":tree_testing",
         "//third_party:gtest_main",
     ],
 )

@@ -18,19 +18,12 @@
 #include "planning/sample_set.h"
 #include "planning/setup.h"
 #include "planning/solution_check.h"
+#include "planning/tree_testing.h"
 
 namespace kinoplan {
 namespace {
 
 constexpr double kNoLimit = std::numeric_limits<double>::infinity();
-
-PlannerResult PaperTree(const PlanningProblem& problem, int n, uint64_t seed) {
-  FmtStarOptions o = FmtStarOptions::Pff();
-  o.num_samples = n;
-  o.seed = seed;
-  o.radius = 3.0;
-  return FmtStar(o).Solve(problem, Termination{});
-}
 
 struct Rewired {
   ExactRewireOutcome outcome;
@@ -51,26 +44,6 @@ Rewired Rewire(const PlanningSetup& s, PlannerResult r, double bound_factor,
                             r.goal_node, path_only, through_states);
   out.result = std::move(r);
   return out;
-}
-
-void ExpectValidTreeAndPath(const PlanningSetup& s, const PlannerResult& r) {
-  const PlanningProblem& problem = s.problem();
-  for (int i = 1; i < r.tree.size(); ++i) {
-    const TreeNode& n = r.tree.node(i);
-    ASSERT_NEAR(n.cost, r.tree.node(n.parent).cost + n.edge.cost, 1e-9 * (1 + n.cost)) << i;
-  }
-  EdgeChecker edges(*problem.system, *problem.collision, 0.01);
-  for (int v : r.tree.PathNodes(r.goal_node)) {
-    if (v == 0) continue;
-    const TreeNode& n = r.tree.node(v);
-    EXPECT_TRUE(edges.Valid(n.edge.trajectory)) << "path edge into node " << v;
-    EXPECT_LE((n.edge.trajectory.x.front() - r.tree.node(n.parent).state).cwiseAbs().maxCoeff(),
-              1e-6);
-  }
-  const Trajectory path = r.tree.PathTo(r.goal_node);
-  const absl::Status check =
-      CheckSolution(problem, s.exact_checker(), path, r.tree.node(r.goal_node).cost);
-  EXPECT_TRUE(check.ok()) << check;
 }
 
 class ExactRewireTest : public testing::TestWithParam<std::string> {};
