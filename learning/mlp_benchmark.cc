@@ -114,11 +114,13 @@ void BM_CostToGoLoop32(benchmark::State& state) {
 BENCHMARK(BM_CostToGoLoop32);
 
 // The float32 copies (learning/mlp_f32.h) by kernel: 0 = portable (the
-// build's baseline ISA), 1 = AVX2 + FMA (skipped on a CPU without them).
+// build's baseline ISA), 1 = AVX2 + FMA, 2 = AVX-512 (skipped on a CPU
+// without them).
 bool PickKernel(benchmark::State& state, MlpKernel* kernel) {
-  *kernel = state.range(0) == 0 ? MlpKernel::kPortable : MlpKernel::kAvx2Fma;
-  if (*kernel == MlpKernel::kAvx2Fma && !CpuHasAvx2Fma()) {
-    state.SkipWithError("no AVX2 + FMA on this CPU");
+  const MlpKernel kernels[] = {MlpKernel::kPortable, MlpKernel::kAvx2Fma, MlpKernel::kAvx512};
+  *kernel = kernels[state.range(0)];
+  if (!CpuSupports(*kernel)) {
+    state.SkipWithError((std::string("no ") + MlpKernelName(*kernel) + " on this CPU").c_str());
     return false;
   }
   return true;
@@ -139,7 +141,7 @@ void BM_ControllerForwardF32(benchmark::State& state) {
   ReportFlops(state, 2.0 * net.multiply_adds());
   state.SetLabel(MlpKernelName(kernel));
 }
-BENCHMARK(BM_ControllerForwardF32)->Arg(0)->Arg(1);
+BENCHMARK(BM_ControllerForwardF32)->Arg(0)->Arg(1)->Arg(2);
 
 void BM_CostToGoBatchF32(benchmark::State& state) {
   MlpKernel kernel;
@@ -156,7 +158,12 @@ void BM_CostToGoBatchF32(benchmark::State& state) {
   ReportFlops(state, 2.0 * net.multiply_adds() * n);
   state.SetLabel(MlpKernelName(kernel));
 }
-BENCHMARK(BM_CostToGoBatchF32)->Args({0, 32})->Args({1, 1})->Args({1, 32});
+BENCHMARK(BM_CostToGoBatchF32)
+    ->Args({0, 32})
+    ->Args({1, 1})
+    ->Args({1, 32})
+    ->Args({2, 1})
+    ->Args({2, 32});
 
 // One training epoch over 20,000 samples, by thread count (results are
 // bit-identical across thread counts; this measures what threads buy).

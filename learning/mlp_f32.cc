@@ -22,14 +22,17 @@
 namespace kinoplan {
 namespace {
 
-// The kernels' vectors, may_alias: MlpF32Block storage (8 floats) is read
-// and written through them. The AVX2 kernel uses 8-float vectors, one per
-// block; the portable one 4-float vectors, two per block (the baseline
-// x86-64 ISA, SSE2, has 4-float registers: GCC lowers compares and min/max
-// of 8-float vectors there to scalar code).
+// The kernels' vectors, may_alias: MlpF32Block storage (16 floats) is read
+// and written through them. The AVX-512 kernel uses 16-float vectors, one
+// per block; the AVX2 kernel 8-float vectors, two per block; the portable
+// one 4-float vectors, four per block (the baseline x86-64 ISA, SSE2, has
+// 4-float registers: GCC lowers compares and min/max of wider vectors there
+// to scalar code).
+typedef float Vec16 __attribute__((vector_size(64), may_alias, aligned(64)));
 typedef float Vec8 __attribute__((vector_size(32), may_alias, aligned(32)));
 typedef float Vec4 __attribute__((vector_size(16), may_alias, aligned(16)));
-constexpr int kLanes = 8;  // floats per MlpF32Block
+constexpr int kLanes = 16;  // floats per MlpF32Block
+static_assert(sizeof(MlpF32Block) == kLanes * sizeof(float), "MlpF32Block is 16 floats");
 
 template <class V>
 KINOPLAN_F32_INLINE V Splat(float x) {
@@ -66,17 +69,19 @@ KINOPLAN_F32_INLINE V Relu(const V& a) {
   return a > Splat<V>(0.0f) ? a : Splat<V>(0.0f);
 }
 
-// A layer seen as vectors V: `vecs` of them per input (its stride), the
-// weights and the bias.
+// A layer seen as vectors V: `vecs` of them per input (its stride), of
+// which the first `count` hold outputs; the weights and the bias.
 template <class V>
 struct LayerView {
+  static constexpr int kVecLanes = static_cast<int>(sizeof(V) / sizeof(float));
   explicit LayerView(const MlpF32::Layer& layer)
-      : vecs(layer.vecs_out * static_cast<int>(kLanes * sizeof(float) / sizeof(V))),
+      : vecs(layer.vecs_out * (kLanes / kVecLanes)),
+        count((layer.n_out + kVecLanes - 1) / kVecLanes),
         n_in(layer.n_in),
         activation(layer.activation),
         weight(reinterpret_cast<const V*>(layer.weight.data())),
         bias(reinterpret_cast<const V*>(layer.bias.data())) {}
-  int vecs, n_in;
+  int vecs, count, n_in;
   Activation activation;
   const V* weight;
   const V* bias;
@@ -91,43 +96,77 @@ KINOPLAN_F32_INLINE V Activate(Activation activation, const V& z) {
   return z;
 }
 
-template <class V, int B>
+// (vector * scalar broadcasts the scalar: one load-and-broadcast per input;
+// Splat's 0 + x would add a scalar addition that cannot fold, 0 + -0 being
+// +0.)
+// B vectors of outputs from v0 on. kSplit = 1: one chain per vector,
+// acc = bias + sum_j w_j x_j in order j = 0, 1, ... (B = 8 chains cover
+// FMA latency x throughput). kSplit = 2: two chains per vector, the even
+// and the odd inputs, added at the end (bias + even) + odd: 2 B chains for
+// a layer with only B vectors of outputs (a 64-wide layer is 4 vectors of
+// 16 floats).
+template <class V, int B, int kSplit>
 KINOPLAN_F32_INLINE void Block(const LayerView<V>& layer, int v0, const float* x, V* out) {
+  static_assert(kSplit == 1 || kSplit == 2, "kSplit is 1 or 2");
   const V* w = layer.weight + v0;
-  V acc[B];
+  V acc[B], odd[B];
 #pragma GCC unroll 8
-  for (int b = 0; b < B; ++b) acc[b] = layer.bias[v0 + b];
-  for (int j = 0; j < layer.n_in; ++j, w += layer.vecs) {
-    const V xj = Splat<V>(x[j]);
+  for (int b = 0; b < B; ++b) {
+    acc[b] = layer.bias[v0 + b];
+    odd[b] = Splat<V>(0.0f);
+  }
+  int j = 0;
+  if (kSplit == 2) {
+    for (; j + 2 <= layer.n_in; j += 2, w += 2 * layer.vecs) {
+      const float x0 = x[j], x1 = x[j + 1];
+#pragma GCC unroll 8
+      for (int b = 0; b < B; ++b) {
+        acc[b] += w[b] * x0;
+        odd[b] += w[layer.vecs + b] * x1;
+      }
+    }
+  }
+  for (; j < layer.n_in; ++j, w += layer.vecs) {
+    const float xj = x[j];
 #pragma GCC unroll 8
     for (int b = 0; b < B; ++b) acc[b] += w[b] * xj;
   }
 #pragma GCC unroll 8
-  for (int b = 0; b < B; ++b) out[v0 + b] = Activate<V>(layer.activation, acc[b]);
+  for (int b = 0; b < B; ++b) {
+    out[v0 + b] = Activate<V>(layer.activation, kSplit == 2 ? acc[b] + odd[b] : acc[b]);
+  }
 }
 
-// One vector of outputs, the inputs split over 4 chains (a narrow output
-// layer would otherwise be one chain of n_in dependent FMAs).
-template <class V>
+// One vector of outputs, the inputs split over kChains chains (a narrow
+// output layer would otherwise be one chain of n_in dependent FMAs), added
+// pairwise at the end.
+template <class V, int kChains>
 KINOPLAN_F32_INLINE void Single(const LayerView<V>& layer, int v, const float* x, V* out) {
+  static_assert(kChains == 4 || kChains == 8, "kChains is 4 or 8");
   const int vecs = layer.vecs;
   const V* w = layer.weight + v;
-  V acc0 = layer.bias[v], acc1 = Splat<V>(0.0f), acc2 = Splat<V>(0.0f), acc3 = Splat<V>(0.0f);
+  V acc[kChains];
+  acc[0] = layer.bias[v];
+#pragma GCC unroll 8
+  for (int c = 1; c < kChains; ++c) acc[c] = Splat<V>(0.0f);
   int j = 0;
-  for (; j + 4 <= layer.n_in; j += 4, w += 4 * vecs) {
-    acc0 += w[0] * Splat<V>(x[j]);
-    acc1 += w[vecs] * Splat<V>(x[j + 1]);
-    acc2 += w[2 * vecs] * Splat<V>(x[j + 2]);
-    acc3 += w[3 * vecs] * Splat<V>(x[j + 3]);
+  for (; j + kChains <= layer.n_in; j += kChains, w += kChains * vecs) {
+#pragma GCC unroll 8
+    for (int c = 0; c < kChains; ++c) acc[c] += w[c * vecs] * x[j + c];
   }
-  for (; j < layer.n_in; ++j, w += vecs) acc0 += w[0] * Splat<V>(x[j]);
-  out[v] = Activate<V>(layer.activation, (acc0 + acc1) + (acc2 + acc3));
+  for (; j < layer.n_in; ++j, w += vecs) acc[0] += w[0] * x[j];
+  V sum = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+  if (kChains == 8) sum = sum + ((acc[4] + acc[5]) + (acc[6] + acc[7]));
+  out[v] = Activate<V>(layer.activation, sum);
 }
 
-// The forward pass on vectors V, kBlock of them per pass over the inputs
-// (8 accumulators: half the 16 registers of both ISAs). Both kernels add
-// the same products in the same order; they differ only in FMA rounding.
-template <class V, int kBlock>
+// The forward pass on vectors V, kBlock of them per pass over the inputs.
+// The portable and AVX2 kernels (kBlock = 8, kSplit = 1, kChains = 4: 8
+// accumulators, half the 16 registers of both ISAs) add the same products
+// in the same order and differ only in FMA rounding. The AVX-512 kernel
+// (kBlock = 4, kSplit = 2, kChains = 8) adds them in another order: the
+// same function to float rounding (mlp_f32_test).
+template <class V, int kBlock, int kSplit, int kChains>
 KINOPLAN_F32_INLINE void ForwardBody(const std::vector<MlpF32::Layer>& layers,
                                      MlpF32Block* a, MlpF32Block* b, const float** result) {
   V* in = reinterpret_cast<V*>(a);
@@ -136,8 +175,8 @@ KINOPLAN_F32_INLINE void ForwardBody(const std::vector<MlpF32::Layer>& layers,
     const LayerView<V> layer(l);
     const float* x = reinterpret_cast<const float*>(in);
     int v = 0;
-    for (; v + kBlock <= layer.vecs; v += kBlock) Block<V, kBlock>(layer, v, x, out);
-    for (; v < layer.vecs; ++v) Single<V>(layer, v, x, out);
+    for (; v + kBlock <= layer.count; v += kBlock) Block<V, kBlock, kSplit>(layer, v, x, out);
+    for (; v < layer.count; ++v) Single<V, kChains>(layer, v, x, out);
     std::swap(in, out);
   }
   *result = reinterpret_cast<const float*>(in);
@@ -145,14 +184,20 @@ KINOPLAN_F32_INLINE void ForwardBody(const std::vector<MlpF32::Layer>& layers,
 
 void ForwardPortable(const std::vector<MlpF32::Layer>& layers, MlpF32Block* a,
                      MlpF32Block* b, const float** result) {
-  ForwardBody<Vec4, 8>(layers, a, b, result);
+  ForwardBody<Vec4, 8, 1, 4>(layers, a, b, result);
 }
 
 #if KINOPLAN_MLP_F32_X86
 __attribute__((target("avx2,fma"))) void ForwardAvx2Fma(
     const std::vector<MlpF32::Layer>& layers, MlpF32Block* a, MlpF32Block* b,
     const float** result) {
-  ForwardBody<Vec8, 8>(layers, a, b, result);
+  ForwardBody<Vec8, 8, 1, 4>(layers, a, b, result);
+}
+
+__attribute__((target("avx512f"))) void ForwardAvx512(
+    const std::vector<MlpF32::Layer>& layers, MlpF32Block* a, MlpF32Block* b,
+    const float** result) {
+  ForwardBody<Vec16, 4, 2, 8>(layers, a, b, result);
 }
 #endif
 
@@ -166,6 +211,8 @@ const char* MlpKernelName(MlpKernel kernel) {
       return "portable";
     case MlpKernel::kAvx2Fma:
       return "avx2_fma";
+    case MlpKernel::kAvx512:
+      return "avx512";
   }
   return "unknown";
 }
@@ -179,24 +226,51 @@ bool CpuHasAvx2Fma() {
 #endif
 }
 
+bool CpuHasAvx512() {
+#if KINOPLAN_MLP_F32_X86
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx512f");
+#else
+  return false;
+#endif
+}
+
+MlpKernel BestMlpKernel() {
+  if (CpuHasAvx512()) return MlpKernel::kAvx512;
+  if (CpuHasAvx2Fma()) return MlpKernel::kAvx2Fma;
+  return MlpKernel::kPortable;
+}
+
+bool CpuSupports(MlpKernel kernel) {
+  switch (kernel) {
+    case MlpKernel::kAuto:
+    case MlpKernel::kPortable:
+      return true;
+    case MlpKernel::kAvx2Fma:
+      return CpuHasAvx2Fma();
+    case MlpKernel::kAvx512:
+      return CpuHasAvx512();
+  }
+  return false;
+}
+
 MlpF32::MlpF32(const Mlp& net, MlpKernel kernel) {
   KINOPLAN_CHECK(net.Validate().ok()) << net.Validate().message();
-  if (kernel == MlpKernel::kAuto) {
-    kernel = CpuHasAvx2Fma() ? MlpKernel::kAvx2Fma : MlpKernel::kPortable;
-  }
-  KINOPLAN_CHECK(kernel != MlpKernel::kAvx2Fma || CpuHasAvx2Fma())
-      << "the avx2_fma kernel needs a CPU with AVX2 and FMA";
+  if (kernel == MlpKernel::kAuto) kernel = BestMlpKernel();
+  KINOPLAN_CHECK(CpuSupports(kernel))
+      << "the " << MlpKernelName(kernel) << " kernel needs a CPU with its instructions";
   kernel_ = kernel;
-#if KINOPLAN_MLP_F32_X86
-  forward_ = kernel == MlpKernel::kAvx2Fma ? &ForwardAvx2Fma : &ForwardPortable;
-#else
   forward_ = &ForwardPortable;
+#if KINOPLAN_MLP_F32_X86
+  if (kernel == MlpKernel::kAvx2Fma) forward_ = &ForwardAvx2Fma;
+  if (kernel == MlpKernel::kAvx512) forward_ = &ForwardAvx512;
 #endif
   const auto vecs = [](Eigen::Index n) { return static_cast<int>((n + kLanes - 1) / kLanes); };
   max_vecs_ = vecs(net.input_dim());
   for (const MlpLayer& l : net.layers()) {
     Layer layer;
     layer.n_in = static_cast<int>(l.weight.cols());
+    layer.n_out = static_cast<int>(l.weight.rows());
     layer.vecs_out = vecs(l.weight.rows());
     layer.activation = l.activation;
     layer.weight.assign(static_cast<size_t>(layer.n_in) * layer.vecs_out, MlpF32Block{});

@@ -18,17 +18,25 @@
 // polynomials, inputs clamped to +-7.9988, |error| <= a few float ulps).
 //
 // ## Kernels and dispatch
-// One kernel body, written with GCC/clang vector extensions (8 floats per
-// vector), compiled twice: for the build's baseline target (x86-64: SSE2,
-// the portable default build) and with __attribute__((target("avx2,fma"))).
-// The constructor picks the AVX2+FMA kernel when `kernel` is kAuto and the
-// CPU has both (__builtin_cpu_supports, which also checks that the OS saves
-// the YMM registers); the choice is stored in the object (no global state),
-// so tests can run both on the same inputs. The AVX2 kernel rounds a*b+c
-// once (FMA), the portable one twice: their outputs differ in the last float
-// bits, so the car's plans may differ between CPUs with and without AVX2
-// (within the tolerances measured below); on one CPU they are deterministic.
-//
+// One kernel body, written with GCC/clang vector extensions, compiled three
+// times: for the build's baseline target (x86-64: SSE2, the portable
+// default build; 4-float vectors), with __attribute__((target("avx2,fma")))
+// (8-float vectors) and with target("avx512f") (16-float vectors). The
+// constructor picks, for kAuto, the widest the CPU has (BestMlpKernel:
+// __builtin_cpu_supports, which also checks that the OS saves the YMM / ZMM
+// registers); the choice is stored in the object (no global state), so tests
+// can run every kernel on the same inputs. The AVX2 kernel rounds a*b+c once
+// (FMA), the portable one twice; both add the products of a layer in the
+// same order, 8 output vectors per pass over the inputs. The AVX-512 kernel
+// (issue 11) holds a 64-wide layer in 4 vectors, too few independent FMA
+// chains to hide the FMA latency, so it sums the even and the odd inputs in
+// two chains each and adds them at the end (8 chains), and a narrow output
+// layer in 8 chains instead of 4: another order of the same sums. The
+// kernels' outputs differ in the last float bits, so the car's plans may
+// differ between CPUs (within the tolerances measured below); on one CPU
+// they are deterministic. Speed (default build, controller pass, one core):
+// portable / AVX2 / AVX-512 0.80 / 0.31 / 0.19 us (learning/mlp_benchmark,
+// BM_ControllerForwardF32; README).
 // ## Accuracy (deviation from float64 evaluation: what, why, measured effect)
 // What: float32 layers instead of float64. Why: twice the lanes per vector
 // and a vectorised tanh; the controller pass takes 0.30 us instead of 2.1 us
@@ -47,23 +55,29 @@
 
 namespace kinoplan {
 
-// Storage of 8 floats, 32-byte aligned (a GCC vector of 8 floats is only
-// 16-byte aligned in a build without AVX); the kernels read and write it
-// through a may_alias vector type.
-struct alignas(32) MlpF32Block {
-  float f[8];
+// Storage of 16 floats (one AVX-512 vector), 64-byte aligned; the kernels
+// read and write it through may_alias vector types.
+struct alignas(64) MlpF32Block {
+  float f[16];
 };
 
 enum class MlpKernel : int {
-  kAuto = 0,      // AVX2 + FMA when the CPU has them, else portable
+  kAuto = 0,      // the best this CPU runs: AVX-512, else AVX2 + FMA, else portable
   kPortable = 1,  // the build's baseline instruction set
   kAvx2Fma = 2,   // refused (CHECK) on a CPU without AVX2 and FMA
+  kAvx512 = 3,    // AVX-512F; refused (CHECK) on a CPU without it
 };
 
-// "auto", "portable", "avx2_fma".
+// "auto", "portable", "avx2_fma", "avx512".
 const char* MlpKernelName(MlpKernel kernel);
 // True when this CPU (and OS) can run the kAvx2Fma kernel.
 bool CpuHasAvx2Fma();
+// True when this CPU (and OS: the ZMM state) can run the kAvx512 kernel.
+bool CpuHasAvx512();
+// True when this CPU runs `kernel` (kAuto and kPortable: always).
+bool CpuSupports(MlpKernel kernel);
+// The kernel kAuto picks on this CPU.
+MlpKernel BestMlpKernel();
 
 class MlpF32 {
  public:
@@ -87,9 +101,10 @@ class MlpF32 {
   // The layers, padded to whole vectors (public for the kernels).
   struct Layer {
     int n_in = 0;
-    int vecs_out = 0;               // ceil(n_out / 8)
+    int n_out = 0;
+    int vecs_out = 0;               // ceil(n_out / 16): blocks per input
     Activation activation = Activation::kIdentity;
-    std::vector<MlpF32Block> weight;  // weight[j * vecs_out + v]: outputs 8v..8v+7 of input j
+    std::vector<MlpF32Block> weight;  // weight[j * vecs_out + v]: outputs 16v..16v+15 of input j
     std::vector<MlpF32Block> bias;    // vecs_out, zero padded
   };
   using Forward = void (*)(const std::vector<Layer>& layers, MlpF32Block* a, MlpF32Block* b,

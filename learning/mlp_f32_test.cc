@@ -14,6 +14,7 @@ namespace {
 std::vector<MlpKernel> Kernels() {
   std::vector<MlpKernel> k = {MlpKernel::kPortable};
   if (CpuHasAvx2Fma()) k.push_back(MlpKernel::kAvx2Fma);
+  if (CpuHasAvx512()) k.push_back(MlpKernel::kAvx512);
   return k;
 }
 
@@ -105,19 +106,45 @@ TEST(MlpF32Test, TanhAcrossItsRange) {
   }
 }
 
-// The two kernels compute the same function (they differ in FMA rounding).
+// The kernels compute the same function (they differ in FMA rounding and,
+// for AVX-512, in the order of the sums): each against the portable one.
 TEST(MlpF32Test, KernelsAgree) {
-  if (!CpuHasAvx2Fma()) GTEST_SKIP() << "no AVX2 + FMA on this CPU";
+  if (Kernels().size() < 2) GTEST_SKIP() << "only the portable kernel runs on this CPU";
   const Mlp net = RandomNet({3, 64, 64, 64, 2}, Activation::kTanh, 31);
-  const MlpF32 portable(net, MlpKernel::kPortable), avx(net, MlpKernel::kAvx2Fma);
-  MlpF32Workspace wp(portable), wa(avx);
+  const MlpF32 portable(net, MlpKernel::kPortable);
+  MlpF32Workspace wp(portable);
   const Eigen::MatrixXd X = Eigen::MatrixXd::Random(3, 200) * 4.0;
-  for (Eigen::Index c = 0; c < X.cols(); ++c) {
-    double yp[2], ya[2];
-    portable.Evaluate(X.col(c).data(), &wp, yp);
-    avx.Evaluate(X.col(c).data(), &wa, ya);
-    for (int i = 0; i < 2; ++i) EXPECT_NEAR(yp[i], ya[i], 1e-5 * net.output_std()[i]);
+  for (MlpKernel k : Kernels()) {
+    if (k == MlpKernel::kPortable) continue;
+    const MlpF32 fast(net, k);
+    MlpF32Workspace wf(fast);
+    double worst = 0;
+    for (Eigen::Index c = 0; c < X.cols(); ++c) {
+      double yp[2], yf[2];
+      portable.Evaluate(X.col(c).data(), &wp, yp);
+      fast.Evaluate(X.col(c).data(), &wf, yf);
+      for (int i = 0; i < 2; ++i) {
+        worst = std::max(worst, std::abs(yp[i] - yf[i]) / net.output_std()[i]);
+      }
+    }
+    EXPECT_LT(worst, 1e-5) << MlpKernelName(k);
+    EXPECT_GT(worst, 0.0) << MlpKernelName(k) << ": not a different kernel?";
   }
+}
+
+// kAuto picks the best kernel the CPU runs; the others are refused (CHECK)
+// where the CPU lacks them.
+TEST(MlpF32Test, AutoPicksTheBestSupportedKernel) {
+  const Mlp net = RandomNet({3, 8, 2}, Activation::kTanh, 41);
+  const MlpKernel best = CpuHasAvx512()   ? MlpKernel::kAvx512
+                         : CpuHasAvx2Fma() ? MlpKernel::kAvx2Fma
+                                           : MlpKernel::kPortable;
+  EXPECT_EQ(BestMlpKernel(), best);
+  EXPECT_EQ(MlpF32(net).kernel(), best);
+  EXPECT_TRUE(CpuSupports(MlpKernel::kPortable));
+  EXPECT_EQ(CpuSupports(MlpKernel::kAvx512), CpuHasAvx512());
+  EXPECT_EQ(CpuSupports(MlpKernel::kAvx2Fma), CpuHasAvx2Fma());
+  EXPECT_STREQ(MlpKernelName(MlpKernel::kAvx512), "avx512");
 }
 
 // The shipped car models over their training ranges (features of states

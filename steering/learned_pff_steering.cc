@@ -30,11 +30,14 @@ absl::Status LearnedPffSteeringOptions::Validate() const {
     return bad("inference", "must be kFloat32 or kFloat64");
   }
   if (kernel != MlpKernel::kAuto && kernel != MlpKernel::kPortable &&
-      kernel != MlpKernel::kAvx2Fma) {
-    return bad("kernel", "must be auto, portable or avx2_fma");
+      kernel != MlpKernel::kAvx2Fma && kernel != MlpKernel::kAvx512) {
+    return bad("kernel", "must be auto, portable, avx2_fma or avx512");
   }
   if (kernel == MlpKernel::kAvx2Fma && !CpuHasAvx2Fma()) {
     return bad("kernel", "avx2_fma needs a CPU with AVX2 and FMA; this one lacks them");
+  }
+  if (kernel == MlpKernel::kAvx512 && !CpuHasAvx512()) {
+    return bad("kernel", "avx512 needs a CPU with AVX-512F; this one lacks it");
   }
   return absl::OkStatus();
 }

@@ -238,6 +238,7 @@ TEST(LearnedSteeringTest, Float32RolloutsMatchFloat64) {
   std::vector<std::unique_ptr<LearnedPffSteering>> f32;
   f32.push_back(make(Inference::kFloat32, MlpKernel::kPortable));
   if (CpuHasAvx2Fma()) f32.push_back(make(Inference::kFloat32, MlpKernel::kAvx2Fma));
+  if (CpuHasAvx512()) f32.push_back(make(Inference::kFloat32, MlpKernel::kAvx512));
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> pos(-4, 4), th(-M_PI, M_PI), v(-2, 2);
   double worst_cost = 0, worst_end = 0, worst_j = 0;
@@ -278,6 +279,8 @@ TEST(LearnedSteeringTest, OptionsRefuseAnUnknownInferenceOrKernel) {
   EXPECT_NE(o.Validate().message().find("kernel"), std::string::npos) << o.Validate();
   o.kernel = MlpKernel::kAvx2Fma;
   EXPECT_EQ(o.Validate().ok(), CpuHasAvx2Fma()) << o.Validate();
+  o.kernel = MlpKernel::kAvx512;
+  EXPECT_EQ(o.Validate().ok(), CpuHasAvx512()) << o.Validate();
 }
 
 }  // namespace
