@@ -22,7 +22,8 @@ Bounds KinematicCar::DefaultBounds() {
 KinematicCar::KinematicCar(Bounds bounds)
     : System("kinematic_car", kStateDim, kControlDim, {kX, kY}, std::move(bounds)) {}
 
-KinematicCar::State KinematicCar::Rk4Hold(const State& x, const Control& u, double T,
+KinematicCar::State KinematicCar::Rk4Hold(const State& x, double cos_theta,
+                                          double sin_theta, const Control& u, double T,
                                           int steps) {
   const double h = T / steps;
   const double w = u[kOmega], a = u[kAccel];
@@ -31,7 +32,7 @@ KinematicCar::State KinematicCar::Rk4Hold(const State& x, const Control& u, doub
   const double dv = (h / 6.0) * ((a + 2.0 * (a + a)) + a);
   const double ch = std::cos(0.5 * h * w), sh = std::sin(0.5 * h * w);
   double px = x[kX], py = x[kY], theta = x[kTheta], v = x[kV];
-  double c = std::cos(theta), s = std::sin(theta);
+  double c = cos_theta, s = sin_theta;
   for (int k = 0; k < steps; ++k) {
     const double cm = c * ch - s * sh, sm = s * ch + c * sh;    // heading + w h / 2
     const double ce = cm * ch - sm * sh, se = sm * ch + cm * sh;  // heading + w h

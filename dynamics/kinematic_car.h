@@ -58,7 +58,14 @@ class KinematicCar final : public System {
   }
 
   // See above; steps >= 1.
-  static State Rk4Hold(const State& x, const Control& u, double T, int steps);
+  static State Rk4Hold(const State& x, const Control& u, double T, int steps) {
+    return Rk4Hold(x, std::cos(x[kTheta]), std::sin(x[kTheta]), u, T, steps);
+  }
+  // The same, bit for bit, with cos_theta = std::cos(x[kTheta]) and
+  // sin_theta = std::sin(x[kTheta]) given (a caller that needs them too, or
+  // integrates several holds from one state, computes them once).
+  static State Rk4Hold(const State& x, double cos_theta, double sin_theta, const Control& u,
+                       double T, int steps);
 
  private:
   void DoDerivative(const StateVector& x, const ControlVector& u,

@@ -56,10 +56,11 @@ absl::StatusOr<CarFeatureSet> ParseCarFeatureSet(const std::string& name);
 int CarFeatureDim(CarFeatureSet set);
 
 // Writes CarFeatureDim(set) numbers to `out`. state = [x, y, theta, v].
-inline void CarFeatures(CarFeatureSet set, const double* state, const Eigen::Vector2d& goal,
-                        double* out) {
+// The second form takes c = std::cos(theta) and s = std::sin(theta) from a
+// caller that has them (the same numbers, bit for bit).
+inline void CarFeatures(CarFeatureSet set, const double* state, double c, double s,
+                        const Eigen::Vector2d& goal, double* out) {
   const double dx = goal[0] - state[0], dy = goal[1] - state[1];
-  const double c = std::cos(state[2]), s = std::sin(state[2]);
   if (set == CarFeatureSet::kBody) {
     out[0] = c * dx + s * dy;
     out[1] = -s * dx + c * dy;
@@ -71,6 +72,10 @@ inline void CarFeatures(CarFeatureSet set, const double* state, const Eigen::Vec
     out[3] = c;
     out[4] = state[3];
   }
+}
+inline void CarFeatures(CarFeatureSet set, const double* state, const Eigen::Vector2d& goal,
+                        double* out) {
+  CarFeatures(set, state, std::cos(state[2]), std::sin(state[2]), goal, out);
 }
 
 // Mirrors features in place (reflection about the car's axis), see above.

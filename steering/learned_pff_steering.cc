@@ -83,7 +83,13 @@ LearnedPffSteering::LearnedPffSteering(const KinematicCar& car, RunningCost cost
 
 Eigen::Vector2d LearnedPffSteering::PolicyControl(const StateVector& state,
                                                   const Eigen::Vector2d& target) {
-  CarFeatures(models_.features, state.data(), target, features_.data());
+  const double theta = state[KinematicCar::kTheta];
+  return PolicyControl(state, std::cos(theta), std::sin(theta), target);
+}
+
+Eigen::Vector2d LearnedPffSteering::PolicyControl(const StateVector& state, double c, double s,
+                                                  const Eigen::Vector2d& target) {
+  CarFeatures(models_.features, state.data(), c, s, target, features_.data());
   if (options_.inference == LearnedPffSteeringOptions::Inference::kFloat32) {
     controller_f32_.Evaluate(features_.data(), &controller_f32_ws_, out_.data());
   } else {
@@ -92,9 +98,9 @@ Eigen::Vector2d LearnedPffSteering::PolicyControl(const StateVector& state,
   return out_;
 }
 
-ControlVector LearnedPffSteering::HeldControl(const StateVector& x, const Eigen::Vector2d& to,
-                                              double h) {
-  const Eigen::Vector2d raw = PolicyControl(x, to);
+ControlVector LearnedPffSteering::HeldControl(const StateVector& x, double c, double s,
+                                              const Eigen::Vector2d& to, double h) {
+  const Eigen::Vector2d raw = PolicyControl(x, c, s, to);
   ControlVector u(2);
   u << raw[0], raw[1];
   const Bounds& b = car_.bounds();
@@ -111,13 +117,14 @@ ControlVector LearnedPffSteering::HeldControl(const StateVector& x, const Eigen:
   return car_.ClampControl(u);
 }
 
-StateVector LearnedPffSteering::Propagate(const StateVector& x, const ControlVector& u,
-                                          double h) const {
+StateVector LearnedPffSteering::Propagate(const StateVector& x, double c, double s,
+                                          const ControlVector& u, double h) const {
   // The step count of Resimulate(system, traj, max_substep_).
   const int steps = std::max(1, static_cast<int>(std::ceil(h / max_substep_ - 1e-9)));
   // Rk4Integrate(car_, x, u, u, h, steps) on fixed-size types, with sin and
-  // cos by angle addition (dynamics/kinematic_car.h: within 1e-12 of it).
-  return KinematicCar::Rk4Hold(x, u, h, steps);
+  // cos by angle addition (dynamics/kinematic_car.h: within 1e-12 of it);
+  // c, s: the cos and sin of x's heading.
+  return KinematicCar::Rk4Hold(x, c, s, u, h, steps);
 }
 
 double LearnedPffSteering::DoSegCostPartial(const StateVector& from, const Eigen::Vector2d& to,
@@ -157,7 +164,19 @@ void LearnedPffSteering::DoSegCostPartialBatch(const Eigen::Ref<const Eigen::Mat
 bool LearnedPffSteering::DoSteerPartial(const StateVector& from, const Eigen::Vector2d& to,
                                         Edge* edge) {
   const double h = options_.control_step;
-  const auto error = [&](const StateVector& x) { return (car_.Position(x) - to).norm(); };
+  // |position - to|: the car's position is (x, y) (System::Position without
+  // its size check; the same arithmetic).
+  const auto error = [&](const StateVector& x) {
+    const double dx = x[KinematicCar::kX] - to[0], dy = x[KinematicCar::kY] - to[1];
+    return std::sqrt(dx * dx + dy * dy);
+  };
+  // cos and sin of a state's heading, computed once per knot: the features
+  // and the RK4 hold from it use both (the same numbers as computing them
+  // in each, bit for bit).
+  const auto heading = [](const StateVector& x, double* c, double* s) {
+    *c = std::cos(x[KinematicCar::kTheta]);
+    *s = std::sin(x[KinematicCar::kTheta]);
+  };
 
   // Knots of the rollout: time, state, and the control held from there.
   std::vector<double>& t = knot_t_;
@@ -173,8 +192,10 @@ bool LearnedPffSteering::DoSteerPartial(const StateVector& from, const Eigen::Ve
     if (t[k] >= options_.max_duration - 1e-9) break;
     const double t_next = (k + 1) * h;
     const double hk = t_next - t[k];
-    us.push_back(HeldControl(xs[k], to, hk));
-    xs.push_back(Propagate(xs[k], us[k], hk));
+    double c, s;
+    heading(xs[k], &c, &s);
+    us.push_back(HeldControl(xs[k], c, s, to, hk));
+    xs.push_back(Propagate(xs[k], c, s, us[k], hk));
     t.push_back(t_next);
     if (!xs.back().allFinite()) return false;
     const double e = error(xs.back());
@@ -195,15 +216,17 @@ bool LearnedPffSteering::DoSteerPartial(const StateVector& from, const Eigen::Ve
   if (options_.refine_end) {
     const auto search = [&](int k, double* tau, StateVector* x_end) {
       // Golden section on (0, h] for the error after holding us[k] from xs[k].
-      const auto f = [&](double s) {
-        const double len = (t[k] + s) - t[k];
-        return len > 0 ? error(Propagate(xs[k], us[k], len)) : error(xs[k]);
+      double c, s;
+      heading(xs[k], &c, &s);
+      const auto f = [&](double sigma) {
+        const double len = (t[k] + sigma) - t[k];
+        return len > 0 ? error(Propagate(xs[k], c, s, us[k], len)) : error(xs[k]);
       };
       const double mid = GoldenSectionMinimize(f, 0.0, t[k + 1] - t[k], /*abs_tol=*/1e-6,
                                                /*rel_tol=*/0.0, /*max_iterations=*/40);
       *tau = (t[k] + mid) - t[k];
       if (*tau <= 0) return std::numeric_limits<double>::infinity();
-      *x_end = Propagate(xs[k], us[k], *tau);
+      *x_end = Propagate(xs[k], c, s, us[k], *tau);
       return error(*x_end);
     };
     double tau;

@@ -129,10 +129,16 @@ class LearnedPffSteering final : public Steering {
                              Eigen::Ref<Eigen::VectorXd> costs) override;
   bool DoSteerPartial(const StateVector& from, const Eigen::Vector2d& to, Edge* edge) override;
 
-  // The bounded, held control at `x` for one step of length h.
-  ControlVector HeldControl(const StateVector& x, const Eigen::Vector2d& to, double h);
-  // Integrates the hold u over [0, h] in ceil(h / max_substep) RK4 steps (as Resimulate).
-  StateVector Propagate(const StateVector& x, const ControlVector& u, double h) const;
+  // PolicyControl with c, s = cos and sin of state's heading.
+  Eigen::Vector2d PolicyControl(const StateVector& state, double c, double s,
+                                const Eigen::Vector2d& target);
+  // The bounded, held control at `x` (heading cos c, sin s) for one step of length h.
+  ControlVector HeldControl(const StateVector& x, double c, double s, const Eigen::Vector2d& to,
+                            double h);
+  // Integrates the hold u over [0, h] in ceil(h / max_substep) RK4 steps (as
+  // Resimulate); c, s: cos and sin of x's heading.
+  StateVector Propagate(const StateVector& x, double c, double s, const ControlVector& u,
+                        double h) const;
 
   const KinematicCar& car_;
   RunningCost cost_;
