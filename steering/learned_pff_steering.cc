@@ -208,46 +208,54 @@ bool LearnedPffSteering::DoSteerPartial(const StateVector& from, const Eigen::Ve
     if (t_next - t[best_k] >= options_.patience) break;
   }
 
-  // Refinement: the time of least error on the hold interval before or
-  // after the best knot.
+  // Refinement: the time of least error on the hold interval after the best
+  // knot when the car still closes in on the target there, d/dt |p - to|^2 =
+  // 2 v (p - to) . (cos th, sin th) < 0, else on the interval before it; the
+  // other interval only if that finds no smaller error. Brent's method on
+  // the squared error (smooth where the error has a kink at 0).
   int end_k = best_k;         // last full knot kept
   double tail = 0.0;          // length of a partial interval after knot end_k
   StateVector tail_state;
   if (options_.refine_end) {
-    const auto search = [&](int k, double* tau, StateVector* x_end) {
-      // Golden section on (0, h] for the error after holding us[k] from xs[k].
+    // The least error after holding us[k] from xs[k] for (0, h]; improves
+    // (best, end_k, tail, tail_state) when it is below best.
+    const auto search = [&](int k) {
       double c, s;
       heading(xs[k], &c, &s);
+      double least_sq = std::numeric_limits<double>::infinity(), least_len = 0.0;
+      StateVector least_x;
       const auto f = [&](double sigma) {
         const double len = (t[k] + sigma) - t[k];
-        return len > 0 ? error(Propagate(xs[k], c, s, us[k], len)) : error(xs[k]);
+        if (!(len > 0)) return error(xs[k]) * error(xs[k]);
+        StateVector y = Propagate(xs[k], c, s, us[k], len);
+        const double dx = y[KinematicCar::kX] - to[0], dy = y[KinematicCar::kY] - to[1];
+        const double sq = dx * dx + dy * dy;
+        if (sq < least_sq) {
+          least_sq = sq;
+          least_len = len;
+          least_x = std::move(y);
+        }
+        return sq;
       };
-      const double mid = GoldenSectionMinimize(f, 0.0, t[k + 1] - t[k], /*abs_tol=*/1e-6,
-                                               /*rel_tol=*/0.0, /*max_iterations=*/40);
-      *tau = (t[k] + mid) - t[k];
-      if (*tau <= 0) return std::numeric_limits<double>::infinity();
-      *x_end = Propagate(xs[k], c, s, us[k], *tau);
-      return error(*x_end);
+      BrentMinimize(f, 0.0, t[k + 1] - t[k], /*abs_tol=*/1e-6, /*max_evaluations=*/40);
+      if (least_len > 0 && std::sqrt(least_sq) < best) {
+        best = std::sqrt(least_sq);  // == error(least_x)
+        end_k = k;
+        tail = least_len;
+        tail_state = std::move(least_x);
+        return true;
+      }
+      return false;
     };
-    double tau;
-    StateVector x_end;
-    if (best_k >= 1) {
-      const double e = search(best_k - 1, &tau, &x_end);
-      if (e < best) {
-        best = e;
-        end_k = best_k - 1;
-        tail = tau;
-        tail_state = x_end;
-      }
-    }
-    if (best_k < static_cast<int>(us.size())) {
-      const double e = search(best_k, &tau, &x_end);
-      if (e < best) {
-        best = e;
-        end_k = best_k;
-        tail = tau;
-        tail_state = x_end;
-      }
+    const StateVector& xb = xs[best_k];
+    const double closing = xb[KinematicCar::kV] *
+                           ((xb[KinematicCar::kX] - to[0]) * std::cos(xb[KinematicCar::kTheta]) +
+                            (xb[KinematicCar::kY] - to[1]) * std::sin(xb[KinematicCar::kTheta]));
+    const bool has_after = best_k < static_cast<int>(us.size()), has_before = best_k >= 1;
+    if (closing < 0) {
+      if (!(has_after && search(best_k)) && has_before) search(best_k - 1);
+    } else {
+      if (!(has_before && search(best_k - 1)) && has_after) search(best_k);
     }
   }
 
