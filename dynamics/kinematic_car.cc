@@ -24,19 +24,22 @@ KinematicCar::KinematicCar(Bounds bounds)
 
 KinematicCar::State KinematicCar::Rk4Hold(const State& x, double cos_theta,
                                           double sin_theta, const Control& u, double T,
-                                          int steps) {
+                                          int steps, double* cos_end, double* sin_end) {
   const double h = T / steps;
   const double w = u[kOmega], a = u[kAccel];
   // Rk4StepFixed's heading and speed increments: (h / 6) (k1 + 2 (k2 + k3) + k4).
   const double dtheta = (h / 6.0) * ((w + 2.0 * (w + w)) + w);
   const double dv = (h / 6.0) * ((a + 2.0 * (a + a)) + a);
   const double ch = std::cos(0.5 * h * w), sh = std::sin(0.5 * h * w);
+  // The rotation by w h (double angle): each step's end heading from its
+  // start, so that one rotation per step is on the dependency chain.
+  const double c2 = 1.0 - 2.0 * (sh * sh), s2 = 2.0 * (sh * ch);
   double px = x[kX], py = x[kY], theta = x[kTheta], v = x[kV];
   double c = cos_theta, s = sin_theta;
   for (int k = 0; k < steps; ++k) {
-    const double cm = c * ch - s * sh, sm = s * ch + c * sh;    // heading + w h / 2
-    const double ce = cm * ch - sm * sh, se = sm * ch + cm * sh;  // heading + w h
-    const double vm = v + (0.5 * h) * a, ve = v + h * a;           // stage speeds
+    const double cm = c * ch - s * sh, sm = s * ch + c * sh;  // heading + w h / 2
+    const double ce = c * c2 - s * s2, se = s * c2 + c * s2;  // heading + w h
+    const double vm = v + (0.5 * h) * a, ve = v + h * a;       // stage speeds
     const double k1x = v * c, k1y = v * s, kmx = vm * cm, kmy = vm * sm;
     px = px + (h / 6.0) * ((k1x + 2.0 * (kmx + kmx)) + ve * ce);
     py = py + (h / 6.0) * ((k1y + 2.0 * (kmy + kmy)) + ve * se);
@@ -45,6 +48,8 @@ KinematicCar::State KinematicCar::Rk4Hold(const State& x, double cos_theta,
     c = ce;
     s = se;
   }
+  if (cos_end != nullptr) *cos_end = c;
+  if (sin_end != nullptr) *sin_end = s;
   State y;
   y << px, py, theta, v;
   return y;

@@ -63,9 +63,12 @@ class KinematicCar final : public System {
   }
   // The same, bit for bit, with cos_theta = std::cos(x[kTheta]) and
   // sin_theta = std::sin(x[kTheta]) given (a caller that needs them too, or
-  // integrates several holds from one state, computes them once).
+  // integrates several holds from one state, computes them once). cos_end
+  // and sin_end (optional) get the rotated cos and sin of the end heading
+  // (within 1e-15 of libm's for a hold of the learned steering; see above).
   static State Rk4Hold(const State& x, double cos_theta, double sin_theta, const Control& u,
-                       double T, int steps);
+                       double T, int steps, double* cos_end = nullptr,
+                       double* sin_end = nullptr);
 
  private:
   void DoDerivative(const StateVector& x, const ControlVector& u,

@@ -199,7 +199,7 @@ TEST(KinematicCarTest, WrapAngleIsInHalfOpenRange) {
 TEST(KinematicCarTest, Rk4HoldMatchesRk4StepFixed) {
   std::mt19937 rng(9);
   std::uniform_real_distribution<double> pos(-5, 5), ang(-40, 40), spd(-2, 2), ctl(-2, 2);
-  double worst_short = 0, worst_long = 0;
+  double worst_short = 0, worst_long = 0, worst_cs_short = 0, worst_cs_long = 0;
   for (int trial = 0; trial < 400; ++trial) {
     KinematicCar::State x;
     x << pos(rng), pos(rng), ang(rng), spd(rng);
@@ -211,6 +211,14 @@ TEST(KinematicCarTest, Rk4HoldMatchesRk4StepFixed) {
     KinematicCar::State ref = x;
     for (int k = 0; k < steps; ++k) ref = Rk4StepFixed<KinematicCar>(ref, u, u, T / steps);
     const KinematicCar::State y = KinematicCar::Rk4Hold(x, u, T, steps);
+    double c_end, s_end;
+    const KinematicCar::State y2 =
+        KinematicCar::Rk4Hold(x, std::cos(x[KinematicCar::kTheta]),
+                              std::sin(x[KinematicCar::kTheta]), u, T, steps, &c_end, &s_end);
+    EXPECT_EQ(y2, y);  // the same arithmetic
+    double& worst_end = is_long ? worst_cs_long : worst_cs_short;
+    worst_end = std::max({worst_end, std::abs(c_end - std::cos(y[KinematicCar::kTheta])),
+                          std::abs(s_end - std::sin(y[KinematicCar::kTheta]))});
     double& worst = is_long ? worst_long : worst_short;
     worst = std::max(worst, (y - ref).cwiseAbs().maxCoeff());
     EXPECT_EQ(y[KinematicCar::kTheta], ref[KinematicCar::kTheta]);
@@ -218,8 +226,12 @@ TEST(KinematicCarTest, Rk4HoldMatchesRk4StepFixed) {
   }
   std::printf("Rk4Hold vs Rk4StepFixed: max difference %.3g (holds <= 0.15 s), %.3g (15 s)\n",
               worst_short, worst_long);
+  std::printf("Rk4Hold's end cos / sin vs libm's: max difference %.3g (short), %.3g (15 s)\n",
+              worst_cs_short, worst_cs_long);
   EXPECT_LT(worst_short, 1e-13);
   EXPECT_LT(worst_long, 1e-9);
+  EXPECT_LT(worst_cs_short, 1e-13);
+  EXPECT_LT(worst_cs_long, 1e-10);
 }
 
 TEST(KinematicCarTest, StraightLineAtConstantSpeed) {

@@ -118,13 +118,14 @@ ControlVector LearnedPffSteering::HeldControl(const StateVector& x, double c, do
 }
 
 StateVector LearnedPffSteering::Propagate(const StateVector& x, double c, double s,
-                                          const ControlVector& u, double h) const {
+                                          const ControlVector& u, double h, double* c_end,
+                                          double* s_end) const {
   // The step count of Resimulate(system, traj, max_substep_).
   const int steps = std::max(1, static_cast<int>(std::ceil(h / max_substep_ - 1e-9)));
   // Rk4Integrate(car_, x, u, u, h, steps) on fixed-size types, with sin and
   // cos by angle addition (dynamics/kinematic_car.h: within 1e-12 of it);
   // c, s: the cos and sin of x's heading.
-  return KinematicCar::Rk4Hold(x, c, s, u, h, steps);
+  return KinematicCar::Rk4Hold(x, c, s, u, h, steps, c_end, s_end);
 }
 
 double LearnedPffSteering::DoSegCostPartial(const StateVector& from, const Eigen::Vector2d& to,
@@ -170,20 +171,20 @@ bool LearnedPffSteering::DoSteerPartial(const StateVector& from, const Eigen::Ve
     const double dx = x[KinematicCar::kX] - to[0], dy = x[KinematicCar::kY] - to[1];
     return std::sqrt(dx * dx + dy * dy);
   };
-  // cos and sin of a state's heading, computed once per knot: the features
-  // and the RK4 hold from it use both (the same numbers as computing them
-  // in each, bit for bit).
-  const auto heading = [](const StateVector& x, double* c, double* s) {
-    *c = std::cos(x[KinematicCar::kTheta]);
-    *s = std::sin(x[KinematicCar::kTheta]);
-  };
-
-  // Knots of the rollout: time, state, and the control held from there.
+  // Knots of the rollout: time, state, the cos and sin of its heading, and
+  // the control held from there. The start's cos and sin come from libm,
+  // every later knot's from the rotations of the RK4 hold that ends there
+  // (KinematicCar::Rk4Hold's cos_end, sin_end: within 3e-14 of libm's); the
+  // features and the hold from a knot use both.
   std::vector<double>& t = knot_t_;
   std::vector<StateVector>& xs = knot_x_;
   std::vector<ControlVector>& us = knot_u_;
+  std::vector<double>& cs = knot_cos_;
+  std::vector<double>& sn = knot_sin_;
   t.assign(1, 0.0);
   xs.assign(1, from);
+  cs.assign(1, std::cos(from[KinematicCar::kTheta]));
+  sn.assign(1, std::sin(from[KinematicCar::kTheta]));
   us.clear();
   double best = error(from);
   int best_k = 0;
@@ -192,10 +193,11 @@ bool LearnedPffSteering::DoSteerPartial(const StateVector& from, const Eigen::Ve
     if (t[k] >= options_.max_duration - 1e-9) break;
     const double t_next = (k + 1) * h;
     const double hk = t_next - t[k];
-    double c, s;
-    heading(xs[k], &c, &s);
-    us.push_back(HeldControl(xs[k], c, s, to, hk));
-    xs.push_back(Propagate(xs[k], c, s, us[k], hk));
+    us.push_back(HeldControl(xs[k], cs[k], sn[k], to, hk));
+    double c_next, s_next;
+    xs.push_back(Propagate(xs[k], cs[k], sn[k], us[k], hk, &c_next, &s_next));
+    cs.push_back(c_next);
+    sn.push_back(s_next);
     t.push_back(t_next);
     if (!xs.back().allFinite()) return false;
     const double e = error(xs.back());
@@ -220,8 +222,7 @@ bool LearnedPffSteering::DoSteerPartial(const StateVector& from, const Eigen::Ve
     // The least error after holding us[k] from xs[k] for (0, h]; improves
     // (best, end_k, tail, tail_state) when it is below best.
     const auto search = [&](int k) {
-      double c, s;
-      heading(xs[k], &c, &s);
+      const double c = cs[k], s = sn[k];
       double least_sq = std::numeric_limits<double>::infinity(), least_len = 0.0;
       StateVector least_x;
       const auto f = [&](double sigma) {
@@ -248,9 +249,8 @@ bool LearnedPffSteering::DoSteerPartial(const StateVector& from, const Eigen::Ve
       return false;
     };
     const StateVector& xb = xs[best_k];
-    const double closing = xb[KinematicCar::kV] *
-                           ((xb[KinematicCar::kX] - to[0]) * std::cos(xb[KinematicCar::kTheta]) +
-                            (xb[KinematicCar::kY] - to[1]) * std::sin(xb[KinematicCar::kTheta]));
+    const double closing = xb[KinematicCar::kV] * ((xb[KinematicCar::kX] - to[0]) * cs[best_k] +
+                                                   (xb[KinematicCar::kY] - to[1]) * sn[best_k]);
     const bool has_after = best_k < static_cast<int>(us.size()), has_before = best_k >= 1;
     if (closing < 0) {
       if (!(has_after && search(best_k)) && has_before) search(best_k - 1);

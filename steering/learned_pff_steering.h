@@ -136,9 +136,10 @@ class LearnedPffSteering final : public Steering {
   ControlVector HeldControl(const StateVector& x, double c, double s, const Eigen::Vector2d& to,
                             double h);
   // Integrates the hold u over [0, h] in ceil(h / max_substep) RK4 steps (as
-  // Resimulate); c, s: cos and sin of x's heading.
+  // Resimulate); c, s: cos and sin of x's heading; c_end, s_end (optional):
+  // those of the end state's, rotated along (KinematicCar::Rk4Hold).
   StateVector Propagate(const StateVector& x, double c, double s, const ControlVector& u,
-                        double h) const;
+                        double h, double* c_end = nullptr, double* s_end = nullptr) const;
 
   const KinematicCar& car_;
   RunningCost cost_;
@@ -156,7 +157,8 @@ class LearnedPffSteering final : public Steering {
   Eigen::MatrixXd batch_features_, batch_out_;
   std::vector<double> knot_t_;          // rollout knots: times,
   std::vector<StateVector> knot_x_;     // states,
-  std::vector<ControlVector> knot_u_;   // and the controls held from them
+  std::vector<ControlVector> knot_u_;   // the controls held from them,
+  std::vector<double> knot_cos_, knot_sin_;  // and the cos and sin of their headings
 };
 
 }  // namespace kinoplan
