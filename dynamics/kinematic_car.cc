@@ -30,7 +30,22 @@ KinematicCar::State KinematicCar::Rk4Hold(const State& x, double cos_theta,
   // Rk4StepFixed's heading and speed increments: (h / 6) (k1 + 2 (k2 + k3) + k4).
   const double dtheta = (h / 6.0) * ((w + 2.0 * (w + w)) + w);
   const double dv = (h / 6.0) * ((a + 2.0 * (a + a)) + a);
-  const double ch = std::cos(0.5 * h * w), sh = std::sin(0.5 * h * w);
+  // cos and sin of the half-step rotation. For the learned steering's
+  // steps (h <= 0.01 s, |w| <= 2: |half| <= 0.01) their Taylor polynomials,
+  // truncated where the next term is below 1e-20 for |half| <= 0.02, are
+  // libm's values to a few 1e-17 at a fraction of the latency of a sincos
+  // call, which is on the rollout's critical path (system_test's bounds
+  // against Rk4StepFixed hold unchanged).
+  const double half = 0.5 * h * w;
+  double ch, sh;
+  if (std::abs(half) <= 0.02) {
+    const double z = half * half;
+    ch = 1.0 + z * (-1.0 / 2.0 + z * (1.0 / 24.0 + z * (-1.0 / 720.0 + z * (1.0 / 40320.0))));
+    sh = half + half * z * (-1.0 / 6.0 + z * (1.0 / 120.0 + z * (-1.0 / 5040.0)));
+  } else {
+    ch = std::cos(half);
+    sh = std::sin(half);
+  }
   // The rotation by w h (double angle): each step's end heading from its
   // start, so that one rotation per step is on the dependency chain.
   const double c2 = 1.0 - 2.0 * (sh * sh), s2 = 2.0 * (sh * ch);
