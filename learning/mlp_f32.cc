@@ -286,7 +286,7 @@ MlpF32::MlpF32(const Mlp& net, MlpKernel kernel) {
     layers_.push_back(std::move(layer));
   }
   input_mean_ = net.input_mean();
-  input_std_ = net.input_std();
+  input_scale_ = net.input_std().cwiseInverse();
   output_mean_ = net.output_mean();
   output_std_ = net.output_std();
 }
@@ -298,7 +298,7 @@ void MlpF32::Evaluate(const double* x, MlpF32Workspace* ws, double* y) const {
       << "workspace too small";
   float* in = ws->a_.data()->f;
   for (int i = 0; i < input_dim(); ++i) {
-    in[i] = static_cast<float>((x[i] - input_mean_[i]) / input_std_[i]);
+    in[i] = static_cast<float>((x[i] - input_mean_[i]) * input_scale_[i]);
   }
   const float* out = nullptr;
   forward_(layers_, ws->a_.data(), ws->b_.data(), &out);

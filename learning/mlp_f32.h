@@ -113,7 +113,9 @@ class MlpF32 {
  private:
   std::vector<Layer> layers_;
   int max_vecs_ = 0;
-  Eigen::VectorXd input_mean_, input_std_, output_mean_, output_std_;
+  // input_scale_ = 1 / input_std (a product instead of a division on the
+  // rollout's critical path; the float inputs differ at most in rare ties).
+  Eigen::VectorXd input_mean_, input_scale_, output_mean_, output_std_;
   MlpKernel kernel_ = MlpKernel::kPortable;
   Forward forward_ = nullptr;
 };
