@@ -16,13 +16,22 @@
 // calling libm at every stage: what, why, measured effect). Under a hold
 // omega and a are constant, so the stage headings are theta + omega h / 2
 // (stages 2 and 3 alike: k2 == k3 exactly) and theta + omega h: their cos
-// and sin come from the start heading's by angle addition with the rotation
-// by omega h / 2, computed once per call. Why: 2 sincos per call instead of
-// 4 per step (sincos was 44 % of a float32 controller rollout). Effect: the
-// heading and speed are bit-identical to Rk4StepFixed's; positions agree to
-// 1.8e-15 for holds of up to 0.15 s and 10 steps (the learned steering's
-// calls) and to 3.3e-10 for 15 s holds of 1500 steps, where the rotations'
-// rounding drifts (system_test; every call restarts from cos(theta)).
+// and sin come from the step's start heading by angle addition, with the
+// rotation by omega h / 2 (its cos and sin by Taylor polynomials when
+// |omega h / 2| <= 0.02, libm's otherwise) and by omega h (its double
+// angle), computed once per call; each step's end heading is rotated from
+// its start, one rotation per step on the dependency chain. The form taking
+// cos(theta) and sin(theta) also returns the end heading's (the learned
+// steering carries them to the next hold instead of calling libm). Why: no
+// sincos per step and at most one per call (sincos was 44 % of a float32
+// controller rollout, and the rollout is one dependency chain: hold ->
+// features -> network -> hold). Effect: the heading and speed are
+// bit-identical to Rk4StepFixed's; positions agree to 1.8e-15 for holds of
+// up to 0.15 s and 10 steps (the learned steering's calls) and to 3.3e-10
+// for 15 s holds of 1500 steps, where the rotations' rounding drifts; the
+// end cos and sin agree with libm's of the end heading to 3e-14 (short
+// holds, headings up to 40 rad, where the heading's own rounding dominates)
+// and 4.9e-12 (15 s) (system_test).
 #ifndef KINOPLAN_DYNAMICS_KINEMATIC_CAR_H_
 #define KINOPLAN_DYNAMICS_KINEMATIC_CAR_H_
 

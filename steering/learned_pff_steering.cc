@@ -101,20 +101,24 @@ Eigen::Vector2d LearnedPffSteering::PolicyControl(const StateVector& state, doub
 ControlVector LearnedPffSteering::HeldControl(const StateVector& x, double c, double s,
                                               const Eigen::Vector2d& to, double h) {
   const Eigen::Vector2d raw = PolicyControl(x, c, s, to);
-  ControlVector u(2);
-  u << raw[0], raw[1];
   const Bounds& b = car_.bounds();
   // Keep v in [v_lo, v_hi] over the hold: v(t) = v + a t is linear in t.
   const double v = x[KinematicCar::kV];
-  double a = u[KinematicCar::kAccel];
+  double a = raw[KinematicCar::kAccel];
   if (std::isfinite(b.state_upper[KinematicCar::kV])) {
     a = std::min(a, (b.state_upper[KinematicCar::kV] - v) / h);
   }
   if (std::isfinite(b.state_lower[KinematicCar::kV])) {
     a = std::max(a, (b.state_lower[KinematicCar::kV] - v) / h);
   }
-  u[KinematicCar::kAccel] = a;
-  return car_.ClampControl(u);
+  // System::ClampControl's max-then-min, on scalars.
+  const auto clamp = [&](double value, int i) {
+    return std::min(std::max(value, b.control_lower[i]), b.control_upper[i]);
+  };
+  ControlVector u(2);
+  u[KinematicCar::kOmega] = clamp(raw[KinematicCar::kOmega], KinematicCar::kOmega);
+  u[KinematicCar::kAccel] = clamp(a, KinematicCar::kAccel);
+  return u;
 }
 
 StateVector LearnedPffSteering::Propagate(const StateVector& x, double c, double s,

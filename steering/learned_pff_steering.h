@@ -24,7 +24,21 @@
 //  - after `patience` seconds without a new least error, or at `max_duration`;
 // and the edge is cut at the knot of least error. With `refine_end` the last
 // hold interval is then shortened (or the next one started) to the time of
-// least error, found by a golden-section search on that interval.
+// least error on it: on the interval after the best knot when the car still
+// closes in on the target there (d/dt |p - target|^2 < 0), else on the one
+// before it, and on the other one only if that finds no smaller error;
+// found by Brent's method (base/golden_section.h) on the squared error,
+// to 1e-6 s.
+//
+// Deviation (issue 11; from the golden-section search on both intervals
+// before it, not from the paper): what: one interval (the derivative's sign
+// says which) and Brent's method instead of the golden section on both.
+// Why: the two searches took about 50 RK4 holds per rollout, as many as the
+// rollout itself. Effect: a handful of evaluations per rollout; the chosen
+// end time moves within the 1e-6 s tolerance: car plans' costs change by
+// < 1e-7 relative (car_forest, car_walls, fmt_pff_paper / fmt_pff, 1000
+// samples, seeds 1-3), eval_controller unchanged (100 % within 0.3, median
+// cost ratio 1.00018).
 //
 // The trajectory follows dynamics/trajectory.h exactly: samples at every
 // control step, a duplicated sample (same t and x) where the held control
@@ -62,7 +76,13 @@
 //
 // The rollout integrates each hold with KinematicCar::Rk4Hold: the same RK4
 // steps as Rk4Integrate, sin and cos by angle addition (deviation: positions
-// within 1.8e-15 of Rk4StepFixed per hold; dynamics/kinematic_car.h).
+// within 1.8e-15 of Rk4StepFixed per hold; dynamics/kinematic_car.h). The
+// cos and sin of a knot's heading are computed once, for both the features
+// and the hold from it: libm's at the start, after that the ones Rk4Hold
+// rotated to the end of the hold before (deviation: within 3e-14 of libm's;
+// one sincos per hold instead of three).
+//
+// Rollout speed after these (issue 11): see ROLLOUT_FIGURES below.
 #ifndef KINOPLAN_STEERING_LEARNED_PFF_STEERING_H_
 #define KINOPLAN_STEERING_LEARNED_PFF_STEERING_H_
 
