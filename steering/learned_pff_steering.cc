@@ -84,12 +84,12 @@ LearnedPffSteering::LearnedPffSteering(const KinematicCar& car, RunningCost cost
 Eigen::Vector2d LearnedPffSteering::PolicyControl(const StateVector& state,
                                                   const Eigen::Vector2d& target) {
   const double theta = state[KinematicCar::kTheta];
-  return PolicyControl(state, std::cos(theta), std::sin(theta), target);
+  return PolicyControl(state.data(), std::cos(theta), std::sin(theta), target);
 }
 
-Eigen::Vector2d LearnedPffSteering::PolicyControl(const StateVector& state, double c, double s,
+Eigen::Vector2d LearnedPffSteering::PolicyControl(const double* state, double c, double s,
                                                   const Eigen::Vector2d& target) {
-  CarFeatures(models_.features, state.data(), c, s, target, features_.data());
+  CarFeatures(models_.features, state, c, s, target, features_.data());
   if (options_.inference == LearnedPffSteeringOptions::Inference::kFloat32) {
     controller_f32_.Evaluate(features_.data(), &controller_f32_ws_, out_.data());
   } else {
@@ -98,9 +98,10 @@ Eigen::Vector2d LearnedPffSteering::PolicyControl(const StateVector& state, doub
   return out_;
 }
 
-ControlVector LearnedPffSteering::HeldControl(const StateVector& x, double c, double s,
-                                              const Eigen::Vector2d& to, double h) {
-  const Eigen::Vector2d raw = PolicyControl(x, c, s, to);
+KinematicCar::Control LearnedPffSteering::HeldControl(const KinematicCar::State& x, double c,
+                                                      double s, const Eigen::Vector2d& to,
+                                                      double h) {
+  const Eigen::Vector2d raw = PolicyControl(x.data(), c, s, to);
   const Bounds& b = car_.bounds();
   // Keep v in [v_lo, v_hi] over the hold: v(t) = v + a t is linear in t.
   const double v = x[KinematicCar::kV];
@@ -115,15 +116,16 @@ ControlVector LearnedPffSteering::HeldControl(const StateVector& x, double c, do
   const auto clamp = [&](double value, int i) {
     return std::min(std::max(value, b.control_lower[i]), b.control_upper[i]);
   };
-  ControlVector u(2);
+  KinematicCar::Control u;
   u[KinematicCar::kOmega] = clamp(raw[KinematicCar::kOmega], KinematicCar::kOmega);
   u[KinematicCar::kAccel] = clamp(a, KinematicCar::kAccel);
   return u;
 }
 
-StateVector LearnedPffSteering::Propagate(const StateVector& x, double c, double s,
-                                          const ControlVector& u, double h, double* c_end,
-                                          double* s_end) const {
+KinematicCar::State LearnedPffSteering::Propagate(const KinematicCar::State& x, double c,
+                                                  double s, const KinematicCar::Control& u,
+                                                  double h, double* c_end,
+                                                  double* s_end) const {
   // The step count of Resimulate(system, traj, max_substep_).
   const int steps = std::max(1, static_cast<int>(std::ceil(h / max_substep_ - 1e-9)));
   // Rk4Integrate(car_, x, u, u, h, steps) on fixed-size types, with sin and
@@ -171,7 +173,7 @@ bool LearnedPffSteering::DoSteerPartial(const StateVector& from, const Eigen::Ve
   const double h = options_.control_step;
   // |position - to|: the car's position is (x, y) (System::Position without
   // its size check; the same arithmetic).
-  const auto error = [&](const StateVector& x) {
+  const auto error = [&](const KinematicCar::State& x) {
     const double dx = x[KinematicCar::kX] - to[0], dy = x[KinematicCar::kY] - to[1];
     return std::sqrt(dx * dx + dy * dy);
   };
@@ -181,12 +183,12 @@ bool LearnedPffSteering::DoSteerPartial(const StateVector& from, const Eigen::Ve
   // (KinematicCar::Rk4Hold's cos_end, sin_end: within 3e-14 of libm's); the
   // features and the hold from a knot use both.
   std::vector<double>& t = knot_t_;
-  std::vector<StateVector>& xs = knot_x_;
-  std::vector<ControlVector>& us = knot_u_;
+  std::vector<KinematicCar::State>& xs = knot_x_;
+  std::vector<KinematicCar::Control>& us = knot_u_;
   std::vector<double>& cs = knot_cos_;
   std::vector<double>& sn = knot_sin_;
   t.assign(1, 0.0);
-  xs.assign(1, from);
+  xs.assign(1, KinematicCar::State(from));
   cs.assign(1, std::cos(from[KinematicCar::kTheta]));
   sn.assign(1, std::sin(from[KinematicCar::kTheta]));
   us.clear();
@@ -221,24 +223,24 @@ bool LearnedPffSteering::DoSteerPartial(const StateVector& from, const Eigen::Ve
   // the squared error (smooth where the error has a kink at 0).
   int end_k = best_k;         // last full knot kept
   double tail = 0.0;          // length of a partial interval after knot end_k
-  StateVector tail_state;
+  KinematicCar::State tail_state;
   if (options_.refine_end) {
     // The least error after holding us[k] from xs[k] for (0, h]; improves
     // (best, end_k, tail, tail_state) when it is below best.
     const auto search = [&](int k) {
       const double c = cs[k], s = sn[k];
       double least_sq = std::numeric_limits<double>::infinity(), least_len = 0.0;
-      StateVector least_x;
+      KinematicCar::State least_x;
       const auto f = [&](double sigma) {
         const double len = (t[k] + sigma) - t[k];
         if (!(len > 0)) return error(xs[k]) * error(xs[k]);
-        StateVector y = Propagate(xs[k], c, s, us[k], len);
+        const KinematicCar::State y = Propagate(xs[k], c, s, us[k], len);
         const double dx = y[KinematicCar::kX] - to[0], dy = y[KinematicCar::kY] - to[1];
         const double sq = dx * dx + dy * dy;
         if (sq < least_sq) {
           least_sq = sq;
           least_len = len;
-          least_x = std::move(y);
+          least_x = y;
         }
         return sq;
       };
@@ -247,12 +249,12 @@ bool LearnedPffSteering::DoSteerPartial(const StateVector& from, const Eigen::Ve
         best = std::sqrt(least_sq);  // == error(least_x)
         end_k = k;
         tail = least_len;
-        tail_state = std::move(least_x);
+        tail_state = least_x;
         return true;
       }
       return false;
     };
-    const StateVector& xb = xs[best_k];
+    const KinematicCar::State& xb = xs[best_k];
     const double closing = xb[KinematicCar::kV] * ((xb[KinematicCar::kX] - to[0]) * cs[best_k] +
                                                    (xb[KinematicCar::kY] - to[1]) * sn[best_k]);
     const bool has_after = best_k < static_cast<int>(us.size()), has_before = best_k >= 1;
@@ -277,7 +279,7 @@ bool LearnedPffSteering::DoSteerPartial(const StateVector& from, const Eigen::Ve
     if (continues && (k == 0 || us[k] != us[k - 1])) {
       tr.Append(t[k], xs[k], us[k]);
     } else if (k == 0) {
-      tr.Append(t[0], xs[0], us.empty() ? ControlVector::Zero(2) : us[0]);
+      tr.Append(t[0], xs[0], us.empty() ? KinematicCar::Control::Zero() : us[0]);
     }
   }
   if (has_tail) tr.Append(t[end_k] + tail, tail_state, us[end_k]);

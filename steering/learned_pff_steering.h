@@ -149,17 +149,18 @@ class LearnedPffSteering final : public Steering {
                              Eigen::Ref<Eigen::VectorXd> costs) override;
   bool DoSteerPartial(const StateVector& from, const Eigen::Vector2d& to, Edge* edge) override;
 
-  // PolicyControl with c, s = cos and sin of state's heading.
-  Eigen::Vector2d PolicyControl(const StateVector& state, double c, double s,
+  // PolicyControl of state[0..4) with c, s = cos and sin of its heading.
+  Eigen::Vector2d PolicyControl(const double* state, double c, double s,
                                 const Eigen::Vector2d& target);
   // The bounded, held control at `x` (heading cos c, sin s) for one step of length h.
-  ControlVector HeldControl(const StateVector& x, double c, double s, const Eigen::Vector2d& to,
-                            double h);
+  KinematicCar::Control HeldControl(const KinematicCar::State& x, double c, double s,
+                                    const Eigen::Vector2d& to, double h);
   // Integrates the hold u over [0, h] in ceil(h / max_substep) RK4 steps (as
   // Resimulate); c, s: cos and sin of x's heading; c_end, s_end (optional):
   // those of the end state's, rotated along (KinematicCar::Rk4Hold).
-  StateVector Propagate(const StateVector& x, double c, double s, const ControlVector& u,
-                        double h, double* c_end = nullptr, double* s_end = nullptr) const;
+  KinematicCar::State Propagate(const KinematicCar::State& x, double c, double s,
+                                const KinematicCar::Control& u, double h,
+                                double* c_end = nullptr, double* s_end = nullptr) const;
 
   const KinematicCar& car_;
   RunningCost cost_;
@@ -176,8 +177,10 @@ class LearnedPffSteering final : public Steering {
   Eigen::VectorXd features_, out_;
   Eigen::MatrixXd batch_features_, batch_out_;
   std::vector<double> knot_t_;          // rollout knots: times,
-  std::vector<StateVector> knot_x_;     // states,
-  std::vector<ControlVector> knot_u_;   // the controls held from them,
+  // Fixed-size types: a StateVector copy is a memmove call (Eigen's copy of
+  // a bounded dynamic vector), 4 % of a rollout.
+  std::vector<KinematicCar::State> knot_x_;    // states,
+  std::vector<KinematicCar::Control> knot_u_;  // the controls held from them,
   std::vector<double> knot_cos_, knot_sin_;  // and the cos and sin of their headings
 };
 
