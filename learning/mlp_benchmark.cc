@@ -188,7 +188,9 @@ BENCHMARK(BM_TrainEpoch)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillis
 // RK4 steps per hold) from a fixed state to a target 3 m away, with the
 // shipped models (//models:car) when present, else untrained networks of
 // the same shape (same work per step, but the rollout length differs).
-// Argument: 0 = float64 networks, 1 = float32 (the default, kernel auto).
+// Argument: 0 = float64 networks, 1 = float32 (the default, kernel auto:
+// AVX-512 where the CPU has it), 2 = float32 with the AVX2 + FMA kernel,
+// 3 = float32 with the portable kernel.
 void BM_Rollout(benchmark::State& state) {
   absl::StatusOr<CarPffModels> models = LoadCarPffModels("models/car");
   if (!models.ok()) {
@@ -203,6 +205,13 @@ void BM_Rollout(benchmark::State& state) {
   LearnedPffSteeringOptions options;
   options.inference = state.range(0) == 0 ? LearnedPffSteeringOptions::Inference::kFloat64
                                           : LearnedPffSteeringOptions::Inference::kFloat32;
+  if (state.range(0) >= 2) {
+    options.kernel = state.range(0) == 2 ? MlpKernel::kAvx2Fma : MlpKernel::kPortable;
+    if (!CpuSupports(options.kernel)) {
+      state.SkipWithError("no AVX2 + FMA on this CPU");
+      return;
+    }
+  }
   auto steer = LearnedPffSteering::Create(car, cost, *models, options);
   StateVector from(4);
   from << 0.0, 0.0, 0.5, 1.0;
@@ -218,7 +227,7 @@ void BM_Rollout(benchmark::State& state) {
   const double holds = std::ceil(edge.duration / 0.05);
   ReportFlops(state, 2.0 * models->controller.multiply_adds() * holds);
 }
-BENCHMARK(BM_Rollout)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Rollout)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace kinoplan
