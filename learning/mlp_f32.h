@@ -34,9 +34,10 @@
 // layer in 8 chains instead of 4: another order of the same sums. The
 // kernels' outputs differ in the last float bits, so the car's plans may
 // differ between CPUs (within the tolerances measured below); on one CPU
-// they are deterministic. Speed (default build, controller pass, one core):
-// portable / AVX2 / AVX-512 0.80 / 0.31 / 0.19 us (learning/mlp_benchmark,
-// BM_ControllerForwardF32; README).
+// they are deterministic. Speed (default build, CPU time, one core, load
+// 5-5.6, 2026-12-15): controller pass portable / AVX2 / AVX-512 0.75 / 0.30
+// / 0.19 us, cost-to-go over 32 candidates 13.6 / 5.5 / 4.7 us
+// (learning/mlp_benchmark, BM_ControllerForwardF32, BM_CostToGoBatchF32).
 // ## Accuracy (deviation from float64 evaluation: what, why, measured effect)
 // What: float32 layers instead of float64. Why: twice the lanes per vector
 // and a vectorised tanh; the controller pass takes 0.30 us instead of 2.1 us

@@ -82,7 +82,12 @@
 // rotated to the end of the hold before (deviation: within 3e-14 of libm's;
 // one sincos per hold instead of three).
 //
-// Rollout speed after these (issue 11): see ROLLOUT_FIGURES below.
+// The 2.6 s rollout of learning/mlp_benchmark (BM_Rollout, 53 holds,
+// default build, CPU time, one core), after the AVX-512 kernel, these
+// shared cos and sin, the one-sided Brent refinement and fixed-size knots
+// (issue 11): 15.9 us against main's 28.1 us, medians of 8 alternating runs
+// at load 5.2 (main measured 26.1 us at load 1); by kernel at load 5-5.6:
+// AVX-512 17.8, AVX2 21.2, portable 45.0 us (float64 170 us).
 #ifndef KINOPLAN_STEERING_LEARNED_PFF_STEERING_H_
 #define KINOPLAN_STEERING_LEARNED_PFF_STEERING_H_
 
