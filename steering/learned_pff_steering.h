@@ -56,15 +56,17 @@
 //
 // ## Inference (issue 11; deviation from the float64 evaluation before it)
 // What: with `inference` = kFloat32 (the default) both networks run as
-// float32 copies made at Create (learning/mlp_f32.h: AVX2 + FMA chosen at
-// run time when the CPU has them, so the portable default build gets them
-// too); kFloat64 keeps Mlp::Evaluate, bit for bit the steering before.
+// float32 copies made at Create (learning/mlp_f32.h: AVX-512, else AVX2 +
+// FMA chosen at run time when the CPU has them, so the portable default
+// build gets them too); kFloat64 keeps Mlp::Evaluate, bit for bit the
+// steering before.
 // Why: the controller pass is most of a rollout and the cost-to-go most of
 // the rest of the car's planning time.
 // Effect (shipped models): network outputs within 6e-6 of their std
-// (learning/mlp_f32_test); 300 rollouts over the training ranges (both
-// kernels) keep their sample counts, costs within 3.1e-7 (relative), end
-// states within 8.9e-7, cost-to-go within 1.8e-6 (relative) of float64
+// (learning/mlp_f32_test); 300 rollouts over the training ranges (each
+// kernel the CPU runs: 900 on an AVX-512 CPU) keep their sample counts,
+// costs within 3.1e-7 (relative), end states within 8.9e-7, cost-to-go
+// within 1.8e-6 (relative) of float64
 // (Float32RolloutsMatchFloat64); eval_controller (1000 starts) unchanged:
 // 100 % within 0.3, median cost ratio 1.00018 (1.00018 before); the car
 // plans' costs change by <= 1e-7 relative (every planner x 2 sample counts x 2 radii x 3 seeds on the four shipped scenarios; README).
