@@ -1,6 +1,8 @@
 #include "steering/learned_pff_steering.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <memory>
 #include <vector>
@@ -267,6 +269,69 @@ TEST(LearnedSteeringTest, Float32RolloutsMatchFloat64) {
   EXPECT_LT(worst_cost, 1e-5);  // measured 3.1e-7
   EXPECT_LT(worst_end, 1e-4);   // measured 8.9e-7
   EXPECT_LT(worst_j, 2e-5);     // measured 1.8e-6
+}
+
+// The refined end (refine_end, one side of the best knot by Brent's method)
+// against brute force: never worse than the unrefined edge's best knot, at
+// the least error of its own hold interval, and no worse than the least
+// error of the hold interval before the best knot (the unrefined edge's
+// last interval), each scanned at 4000 points; shipped models, 200 starts.
+TEST(LearnedSteeringTest, RefinedEndIsTheLeastErrorAroundTheBestKnot) {
+  absl::StatusOr<CarPffModels> models = ShippedModels();
+  ASSERT_TRUE(models.ok()) << models.status();
+  KinematicCar car;
+  RunningCost cost{1.0, ControlVector::Ones(2)};
+  LearnedPffSteeringOptions plain_options;
+  plain_options.refine_end = false;
+  auto refined = LearnedPffSteering::Create(car, cost, *models).value();
+  auto plain = LearnedPffSteering::Create(car, cost, *models, plain_options).value();
+  const double h = plain_options.control_step, max_substep = h / plain_options.substeps;
+  const Eigen::Vector2d to(0, 0);
+  // The least error over (0, h] holding u from x, and the hold's end error.
+  const auto scan = [&](const StateVector& x, const ControlVector& u) {
+    double least = std::numeric_limits<double>::infinity();
+    for (int i = 1; i <= 4000; ++i) {
+      const double s = h * i / 4000;
+      const int steps = std::max(1, static_cast<int>(std::ceil(s / max_substep - 1e-9)));
+      const KinematicCar::State y = KinematicCar::Rk4Hold(x, u, s, steps);
+      least = std::min(least, std::hypot(y[0] - to[0], y[1] - to[1]));
+    }
+    return least;
+  };
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> pos(-4, 4), th(-M_PI, M_PI), v(-2, 2);
+  int with_tail = 0, improved = 0;
+  double worst_own = 0, worst_before = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const StateVector from = State(pos(rng), pos(rng), th(rng), v(rng));
+    Edge e_plain, e_refined;
+    ASSERT_TRUE(plain->SteerPartial(from, to, &e_plain));
+    ASSERT_TRUE(refined->SteerPartial(from, to, &e_refined));
+    EXPECT_LE(e_refined.end_error, e_plain.end_error) << trial;
+    improved += e_refined.end_error < e_plain.end_error;
+    const Trajectory& tr = e_refined.trajectory;
+    const int n = tr.size();
+    if (n >= 2 && std::fmod(e_refined.duration / h, 1.0) > 1e-6 &&
+        std::fmod(e_refined.duration / h, 1.0) < 1 - 1e-6) {
+      ++with_tail;  // the tail's hold starts at sample n - 2
+      worst_own = std::max(worst_own, e_refined.end_error - scan(tr.x[n - 2], tr.u[n - 2]));
+    }
+    const Trajectory& tp = e_plain.trajectory;
+    if (tp.size() >= 2) {
+      const int m = tp.size();
+      worst_before = std::max(worst_before, e_refined.end_error - scan(tp.x[m - 2], tp.u[m - 2]));
+    }
+  }
+  std::printf("refined ends: %d of 200 with a tail, %d improved; excess over the scanned least "
+              "error: own interval %.3g, interval before the best knot %.3g\n",
+              with_tail, improved, worst_own, worst_before);
+  EXPECT_GT(with_tail, 100);
+  // The scans' points are 1.25e-5 s apart, Brent's tolerance is 1e-6 s: the
+  // refined end is at the scanned least error to second order in that
+  // (measured 2.1e-12 above it at worst); the wrong interval would be off
+  // by millimetres.
+  EXPECT_LT(worst_own, 1e-7);
+  EXPECT_LT(worst_before, 1e-7);
 }
 
 TEST(LearnedSteeringTest, OptionsRefuseAnUnknownInferenceOrKernel) {
