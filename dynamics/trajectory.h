@@ -48,6 +48,15 @@ struct Trajectory {
     x.push_back(state);
     u.push_back(control);
   }
+  // The same from fixed-size vectors (e.g. KinematicCar::State / Control),
+  // built in place: a StateVector copy is a memmove call.
+  template <class X, class U>
+  void Append(double time, const Eigen::MatrixBase<X>& state,
+              const Eigen::MatrixBase<U>& control) {
+    t.push_back(time);
+    x.emplace_back(state);
+    u.emplace_back(control);
+  }
   // Appends `next`, shifted in time so that it starts at this trajectory's
   // end. `next.x[0]` must equal this trajectory's last state (checked to
   // `continuity_tolerance`); the boundary sample is kept once when the
