@@ -82,7 +82,8 @@
 // cos and sin of a knot's heading are computed once, for both the features
 // and the hold from it: libm's at the start, after that the ones Rk4Hold
 // rotated to the end of the hold before (deviation: within 3e-14 of libm's;
-// one sincos per hold instead of three).
+// no libm call per hold where |omega h / 2| <= 0.02, against three sincos
+// before; the refinement reuses the knot's).
 //
 // The 2.6 s rollout of learning/mlp_benchmark (BM_Rollout, 53 holds,
 // default build, CPU time, one core), after the AVX-512 kernel, these
