@@ -30,11 +30,14 @@ absl::Status LearnedPffSteeringOptions::Validate() const {
     return bad("inference", "must be kFloat32 or kFloat64");
   }
   if (kernel != MlpKernel::kAuto && kernel != MlpKernel::kPortable &&
-      kernel != MlpKernel::kAvx2Fma) {
-    return bad("kernel", "must be auto, portable or avx2_fma");
+      kernel != MlpKernel::kAvx2Fma && kernel != MlpKernel::kAvx512) {
+    return bad("kernel", "must be auto, portable, avx2_fma or avx512");
   }
   if (kernel == MlpKernel::kAvx2Fma && !CpuHasAvx2Fma()) {
     return bad("kernel", "avx2_fma needs a CPU with AVX2 and FMA; this one lacks them");
+  }
+  if (kernel == MlpKernel::kAvx512 && !CpuHasAvx512()) {
+    return bad("kernel", "avx512 needs a CPU with AVX-512F; this one lacks it");
   }
   return absl::OkStatus();
 }
@@ -80,7 +83,13 @@ LearnedPffSteering::LearnedPffSteering(const KinematicCar& car, RunningCost cost
 
 Eigen::Vector2d LearnedPffSteering::PolicyControl(const StateVector& state,
                                                   const Eigen::Vector2d& target) {
-  CarFeatures(models_.features, state.data(), target, features_.data());
+  const double theta = state[KinematicCar::kTheta];
+  return PolicyControl(state.data(), std::cos(theta), std::sin(theta), target);
+}
+
+Eigen::Vector2d LearnedPffSteering::PolicyControl(const double* state, double c, double s,
+                                                  const Eigen::Vector2d& target) {
+  CarFeatures(models_.features, state, c, s, target, features_.data());
   if (options_.inference == LearnedPffSteeringOptions::Inference::kFloat32) {
     controller_f32_.Evaluate(features_.data(), &controller_f32_ws_, out_.data());
   } else {
@@ -89,32 +98,40 @@ Eigen::Vector2d LearnedPffSteering::PolicyControl(const StateVector& state,
   return out_;
 }
 
-ControlVector LearnedPffSteering::HeldControl(const StateVector& x, const Eigen::Vector2d& to,
-                                              double h) {
-  const Eigen::Vector2d raw = PolicyControl(x, to);
-  ControlVector u(2);
-  u << raw[0], raw[1];
+KinematicCar::Control LearnedPffSteering::HeldControl(const KinematicCar::State& x, double c,
+                                                      double s, const Eigen::Vector2d& to,
+                                                      double h) {
+  const Eigen::Vector2d raw = PolicyControl(x.data(), c, s, to);
   const Bounds& b = car_.bounds();
   // Keep v in [v_lo, v_hi] over the hold: v(t) = v + a t is linear in t.
   const double v = x[KinematicCar::kV];
-  double a = u[KinematicCar::kAccel];
+  double a = raw[KinematicCar::kAccel];
   if (std::isfinite(b.state_upper[KinematicCar::kV])) {
     a = std::min(a, (b.state_upper[KinematicCar::kV] - v) / h);
   }
   if (std::isfinite(b.state_lower[KinematicCar::kV])) {
     a = std::max(a, (b.state_lower[KinematicCar::kV] - v) / h);
   }
-  u[KinematicCar::kAccel] = a;
-  return car_.ClampControl(u);
+  // System::ClampControl's max-then-min, on scalars.
+  const auto clamp = [&](double value, int i) {
+    return std::min(std::max(value, b.control_lower[i]), b.control_upper[i]);
+  };
+  KinematicCar::Control u;
+  u[KinematicCar::kOmega] = clamp(raw[KinematicCar::kOmega], KinematicCar::kOmega);
+  u[KinematicCar::kAccel] = clamp(a, KinematicCar::kAccel);
+  return u;
 }
 
-StateVector LearnedPffSteering::Propagate(const StateVector& x, const ControlVector& u,
-                                          double h) const {
+KinematicCar::State LearnedPffSteering::Propagate(const KinematicCar::State& x, double c,
+                                                  double s, const KinematicCar::Control& u,
+                                                  double h, double* c_end,
+                                                  double* s_end) const {
   // The step count of Resimulate(system, traj, max_substep_).
   const int steps = std::max(1, static_cast<int>(std::ceil(h / max_substep_ - 1e-9)));
   // Rk4Integrate(car_, x, u, u, h, steps) on fixed-size types, with sin and
-  // cos by angle addition (dynamics/kinematic_car.h: within 1e-12 of it).
-  return KinematicCar::Rk4Hold(x, u, h, steps);
+  // cos by angle addition (dynamics/kinematic_car.h: within 1e-12 of it);
+  // c, s: the cos and sin of x's heading.
+  return KinematicCar::Rk4Hold(x, c, s, u, h, steps, c_end, s_end);
 }
 
 double LearnedPffSteering::DoSegCostPartial(const StateVector& from, const Eigen::Vector2d& to,
@@ -154,14 +171,26 @@ void LearnedPffSteering::DoSegCostPartialBatch(const Eigen::Ref<const Eigen::Mat
 bool LearnedPffSteering::DoSteerPartial(const StateVector& from, const Eigen::Vector2d& to,
                                         Edge* edge) {
   const double h = options_.control_step;
-  const auto error = [&](const StateVector& x) { return (car_.Position(x) - to).norm(); };
-
-  // Knots of the rollout: time, state, and the control held from there.
+  // |position - to|: the car's position is (x, y) (System::Position without
+  // its size check; the same arithmetic).
+  const auto error = [&](const KinematicCar::State& x) {
+    const double dx = x[KinematicCar::kX] - to[0], dy = x[KinematicCar::kY] - to[1];
+    return std::sqrt(dx * dx + dy * dy);
+  };
+  // Knots of the rollout: time, state, the cos and sin of its heading, and
+  // the control held from there. The start's cos and sin come from libm,
+  // every later knot's from the rotations of the RK4 hold that ends there
+  // (KinematicCar::Rk4Hold's cos_end, sin_end: within 3e-14 of libm's); the
+  // features and the hold from a knot use both.
   std::vector<double>& t = knot_t_;
-  std::vector<StateVector>& xs = knot_x_;
-  std::vector<ControlVector>& us = knot_u_;
+  std::vector<KinematicCar::State>& xs = knot_x_;
+  std::vector<KinematicCar::Control>& us = knot_u_;
+  std::vector<double>& cs = knot_cos_;
+  std::vector<double>& sn = knot_sin_;
   t.assign(1, 0.0);
-  xs.assign(1, from);
+  xs.assign(1, KinematicCar::State(from));
+  cs.assign(1, std::cos(from[KinematicCar::kTheta]));
+  sn.assign(1, std::sin(from[KinematicCar::kTheta]));
   us.clear();
   double best = error(from);
   int best_k = 0;
@@ -170,8 +199,11 @@ bool LearnedPffSteering::DoSteerPartial(const StateVector& from, const Eigen::Ve
     if (t[k] >= options_.max_duration - 1e-9) break;
     const double t_next = (k + 1) * h;
     const double hk = t_next - t[k];
-    us.push_back(HeldControl(xs[k], to, hk));
-    xs.push_back(Propagate(xs[k], us[k], hk));
+    us.push_back(HeldControl(xs[k], cs[k], sn[k], to, hk));
+    double c_next, s_next;
+    xs.push_back(Propagate(xs[k], cs[k], sn[k], us[k], hk, &c_next, &s_next));
+    cs.push_back(c_next);
+    sn.push_back(s_next);
     t.push_back(t_next);
     if (!xs.back().allFinite()) return false;
     const double e = error(xs.back());
@@ -184,44 +216,52 @@ bool LearnedPffSteering::DoSteerPartial(const StateVector& from, const Eigen::Ve
     if (t_next - t[best_k] >= options_.patience) break;
   }
 
-  // Refinement: the time of least error on the hold interval before or
-  // after the best knot.
+  // Refinement: the time of least error on the hold interval after the best
+  // knot when the car still closes in on the target there, d/dt |p - to|^2 =
+  // 2 v (p - to) . (cos th, sin th) < 0, else on the interval before it; the
+  // other interval only if that finds no smaller error. Brent's method on
+  // the squared error (smooth where the error has a kink at 0).
   int end_k = best_k;         // last full knot kept
   double tail = 0.0;          // length of a partial interval after knot end_k
-  StateVector tail_state;
+  KinematicCar::State tail_state;
   if (options_.refine_end) {
-    const auto search = [&](int k, double* tau, StateVector* x_end) {
-      // Golden section on (0, h] for the error after holding us[k] from xs[k].
-      const auto f = [&](double s) {
-        const double len = (t[k] + s) - t[k];
-        return len > 0 ? error(Propagate(xs[k], us[k], len)) : error(xs[k]);
+    // The least error after holding us[k] from xs[k] for (0, h]; improves
+    // (best, end_k, tail, tail_state) when it is below best.
+    const auto search = [&](int k) {
+      const double c = cs[k], s = sn[k];
+      double least_sq = std::numeric_limits<double>::infinity(), least_len = 0.0;
+      KinematicCar::State least_x;
+      const auto f = [&](double sigma) {
+        const double len = (t[k] + sigma) - t[k];
+        if (!(len > 0)) return error(xs[k]) * error(xs[k]);
+        const KinematicCar::State y = Propagate(xs[k], c, s, us[k], len);
+        const double dx = y[KinematicCar::kX] - to[0], dy = y[KinematicCar::kY] - to[1];
+        const double sq = dx * dx + dy * dy;
+        if (sq < least_sq) {
+          least_sq = sq;
+          least_len = len;
+          least_x = y;
+        }
+        return sq;
       };
-      const double mid = GoldenSectionMinimize(f, 0.0, t[k + 1] - t[k], /*abs_tol=*/1e-6,
-                                               /*rel_tol=*/0.0, /*max_iterations=*/40);
-      *tau = (t[k] + mid) - t[k];
-      if (*tau <= 0) return std::numeric_limits<double>::infinity();
-      *x_end = Propagate(xs[k], us[k], *tau);
-      return error(*x_end);
+      BrentMinimize(f, 0.0, t[k + 1] - t[k], /*abs_tol=*/1e-6, /*max_evaluations=*/40);
+      if (least_len > 0 && std::sqrt(least_sq) < best) {
+        best = std::sqrt(least_sq);  // == error(least_x)
+        end_k = k;
+        tail = least_len;
+        tail_state = least_x;
+        return true;
+      }
+      return false;
     };
-    double tau;
-    StateVector x_end;
-    if (best_k >= 1) {
-      const double e = search(best_k - 1, &tau, &x_end);
-      if (e < best) {
-        best = e;
-        end_k = best_k - 1;
-        tail = tau;
-        tail_state = x_end;
-      }
-    }
-    if (best_k < static_cast<int>(us.size())) {
-      const double e = search(best_k, &tau, &x_end);
-      if (e < best) {
-        best = e;
-        end_k = best_k;
-        tail = tau;
-        tail_state = x_end;
-      }
+    const KinematicCar::State& xb = xs[best_k];
+    const double closing = xb[KinematicCar::kV] * ((xb[KinematicCar::kX] - to[0]) * cs[best_k] +
+                                                   (xb[KinematicCar::kY] - to[1]) * sn[best_k]);
+    const bool has_after = best_k < static_cast<int>(us.size()), has_before = best_k >= 1;
+    if (closing < 0) {
+      if (!(has_after && search(best_k)) && has_before) search(best_k - 1);
+    } else {
+      if (!(has_before && search(best_k - 1)) && has_after) search(best_k);
     }
   }
 
@@ -239,7 +279,7 @@ bool LearnedPffSteering::DoSteerPartial(const StateVector& from, const Eigen::Ve
     if (continues && (k == 0 || us[k] != us[k - 1])) {
       tr.Append(t[k], xs[k], us[k]);
     } else if (k == 0) {
-      tr.Append(t[0], xs[0], us.empty() ? ControlVector::Zero(2) : us[0]);
+      tr.Append(t[0], xs[0], us.empty() ? KinematicCar::Control::Zero() : us[0]);
     }
   }
   if (has_tail) tr.Append(t[end_k] + tail, tail_state, us[end_k]);

@@ -24,7 +24,21 @@
 //  - after `patience` seconds without a new least error, or at `max_duration`;
 // and the edge is cut at the knot of least error. With `refine_end` the last
 // hold interval is then shortened (or the next one started) to the time of
-// least error, found by a golden-section search on that interval.
+// least error on it: on the interval after the best knot when the car still
+// closes in on the target there (d/dt |p - target|^2 < 0), else on the one
+// before it, and on the other one only if that finds no smaller error;
+// found by Brent's method (base/golden_section.h) on the squared error,
+// to 1e-6 s.
+//
+// Deviation (issue 11; from the golden-section search on both intervals
+// before it, not from the paper): what: one interval (the derivative's sign
+// says which) and Brent's method instead of the golden section on both.
+// Why: the two searches took about 50 RK4 holds per rollout, as many as the
+// rollout itself. Effect: a handful of evaluations per rollout; the chosen
+// end time moves within the 1e-6 s tolerance: car plans' costs change by
+// < 1e-7 relative (car_forest, car_walls, fmt_pff_paper / fmt_pff, 1000
+// samples, seeds 1-3), eval_controller unchanged (100 % within 0.3, median
+// cost ratio 1.00018).
 //
 // The trajectory follows dynamics/trajectory.h exactly: samples at every
 // control step, a duplicated sample (same t and x) where the held control
@@ -42,15 +56,17 @@
 //
 // ## Inference (issue 11; deviation from the float64 evaluation before it)
 // What: with `inference` = kFloat32 (the default) both networks run as
-// float32 copies made at Create (learning/mlp_f32.h: AVX2 + FMA chosen at
-// run time when the CPU has them, so the portable default build gets them
-// too); kFloat64 keeps Mlp::Evaluate, bit for bit the steering before.
+// float32 copies made at Create (learning/mlp_f32.h: AVX-512, else AVX2 +
+// FMA chosen at run time when the CPU has them, so the portable default
+// build gets them too); kFloat64 keeps Mlp::Evaluate, bit for bit the
+// steering before.
 // Why: the controller pass is most of a rollout and the cost-to-go most of
 // the rest of the car's planning time.
 // Effect (shipped models): network outputs within 6e-6 of their std
-// (learning/mlp_f32_test); 300 rollouts over the training ranges (both
-// kernels) keep their sample counts, costs within 3.1e-7 (relative), end
-// states within 8.9e-7, cost-to-go within 1.8e-6 (relative) of float64
+// (learning/mlp_f32_test); 300 rollouts over the training ranges (each
+// kernel the CPU runs: 900 on an AVX-512 CPU) keep their sample counts,
+// costs within 3.1e-7 (relative), end states within 8.9e-7, cost-to-go
+// within 1.8e-6 (relative) of float64
 // (Float32RolloutsMatchFloat64); eval_controller (1000 starts) unchanged:
 // 100 % within 0.3, median cost ratio 1.00018 (1.00018 before); the car
 // plans' costs change by <= 1e-7 relative (every planner x 2 sample counts x 2 radii x 3 seeds on the four shipped scenarios; README).
@@ -62,7 +78,19 @@
 //
 // The rollout integrates each hold with KinematicCar::Rk4Hold: the same RK4
 // steps as Rk4Integrate, sin and cos by angle addition (deviation: positions
-// within 1.8e-15 of Rk4StepFixed per hold; dynamics/kinematic_car.h).
+// within 1.8e-15 of Rk4StepFixed per hold; dynamics/kinematic_car.h). The
+// cos and sin of a knot's heading are computed once, for both the features
+// and the hold from it: libm's at the start, after that the ones Rk4Hold
+// rotated to the end of the hold before (deviation: within 3e-14 of libm's;
+// no libm call per hold where |omega h / 2| <= 0.02, against three sincos
+// before; the refinement reuses the knot's).
+//
+// The 2.6 s rollout of learning/mlp_benchmark (BM_Rollout, 53 holds,
+// default build, CPU time, one core), after the AVX-512 kernel, these
+// shared cos and sin, the one-sided Brent refinement and fixed-size knots
+// (issue 11): 15.9 us against main's 28.1 us, medians of 8 alternating runs
+// at load 5.2 (main measured 26.1 us at load 1); by kernel at load 5-5.6:
+// AVX-512 17.8, AVX2 21.2, portable 45.0 us (float64 170 us).
 #ifndef KINOPLAN_STEERING_LEARNED_PFF_STEERING_H_
 #define KINOPLAN_STEERING_LEARNED_PFF_STEERING_H_
 
@@ -129,10 +157,18 @@ class LearnedPffSteering final : public Steering {
                              Eigen::Ref<Eigen::VectorXd> costs) override;
   bool DoSteerPartial(const StateVector& from, const Eigen::Vector2d& to, Edge* edge) override;
 
-  // The bounded, held control at `x` for one step of length h.
-  ControlVector HeldControl(const StateVector& x, const Eigen::Vector2d& to, double h);
-  // Integrates the hold u over [0, h] in ceil(h / max_substep) RK4 steps (as Resimulate).
-  StateVector Propagate(const StateVector& x, const ControlVector& u, double h) const;
+  // PolicyControl of state[0..4) with c, s = cos and sin of its heading.
+  Eigen::Vector2d PolicyControl(const double* state, double c, double s,
+                                const Eigen::Vector2d& target);
+  // The bounded, held control at `x` (heading cos c, sin s) for one step of length h.
+  KinematicCar::Control HeldControl(const KinematicCar::State& x, double c, double s,
+                                    const Eigen::Vector2d& to, double h);
+  // Integrates the hold u over [0, h] in ceil(h / max_substep) RK4 steps (as
+  // Resimulate); c, s: cos and sin of x's heading; c_end, s_end (optional):
+  // those of the end state's, rotated along (KinematicCar::Rk4Hold).
+  KinematicCar::State Propagate(const KinematicCar::State& x, double c, double s,
+                                const KinematicCar::Control& u, double h,
+                                double* c_end = nullptr, double* s_end = nullptr) const;
 
   const KinematicCar& car_;
   RunningCost cost_;
@@ -149,8 +185,11 @@ class LearnedPffSteering final : public Steering {
   Eigen::VectorXd features_, out_;
   Eigen::MatrixXd batch_features_, batch_out_;
   std::vector<double> knot_t_;          // rollout knots: times,
-  std::vector<StateVector> knot_x_;     // states,
-  std::vector<ControlVector> knot_u_;   // and the controls held from them
+  // Fixed-size types: a StateVector copy is a memmove call (Eigen's copy of
+  // a bounded dynamic vector), 4 % of a rollout.
+  std::vector<KinematicCar::State> knot_x_;    // states,
+  std::vector<KinematicCar::Control> knot_u_;  // the controls held from them,
+  std::vector<double> knot_cos_, knot_sin_;  // and the cos and sin of their headings
 };
 
 }  // namespace kinoplan
