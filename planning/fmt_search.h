@@ -99,10 +99,16 @@ class FmtSearch {
   // argmin over open x within r of y of cost(x) + SegCost(x, y), as a tree
   // node (the smallest sample id among ties); -1 when none can steer to y.
   int BestOpenParent(int y) {
-    candidates_.clear();
-    for (int x : near_.Near(y)) {
-      if (status_[x] == Status::kOpen) candidates_.push_back(node_of_[x]);
+    // Branch-free (open or not is a coin flip for the branch predictor):
+    // every neighbour's node is written, the count advances for open ones.
+    const std::vector<int>& near = near_.Near(y);
+    candidates_.resize(near.size());
+    size_t open = 0;
+    for (int x : near) {
+      candidates_[open] = node_of_[x];
+      open += status_[x] == Status::kOpen;
     }
+    candidates_.resize(open);
     if (candidates_.empty()) return -1;  // cannot happen for y near z (z is open)
     parents_.Rank(tree_, candidates_, samples_.Target(y), &connect_);
     const int j = parents_.Best();
