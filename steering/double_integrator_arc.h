@@ -75,14 +75,22 @@ struct Arc {
     out->t.reserve(n + 1);
     out->x.reserve(n + 1);
     out->u.reserve(n + 1);
-    out->Append(0.0, from, u0);
+    // Built in place from the fixed-size values (Trajectory::Append would
+    // convert each to a temporary StateVector and copy that: a memmove call
+    // per sample).
+    auto append = [out](double t, const State& x, const Control& u) {
+      out->t.push_back(t);
+      out->x.emplace_back(x);
+      out->u.emplace_back(u);
+    };
+    append(0.0, from, u0);
     const double h = duration / n;
     for (int k = 1; k < n; ++k) {
       const double t = k * h;
       const Control u = u0 + (t / duration) * (u1 - u0);
-      out->Append(t, DoubleIntegrator<D>::PropagateExact(from, u0, u, t), u);
+      append(t, DoubleIntegrator<D>::PropagateExact(from, u0, u, t), u);
     }
-    out->Append(duration, to, u1);
+    append(duration, to, u1);
   }
 };
 
