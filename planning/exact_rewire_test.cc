@@ -63,9 +63,9 @@ void ExpectValidTreeAndPath(const PlanningSetup& s, const PlannerResult& r) {
   for (int v : r.tree.PathNodes(r.goal_node)) {
     if (v == 0) continue;
     const TreeNode& n = r.tree.node(v);
-    EXPECT_TRUE(edges.Valid(n.edge.trajectory)) << "path edge into node " << v;
-    EXPECT_LE((n.edge.trajectory.x.front() - r.tree.node(n.parent).state).cwiseAbs().maxCoeff(),
-              1e-6);
+    const Trajectory e = r.tree.EdgeTrajectory(v);
+    EXPECT_TRUE(edges.Valid(e)) << "path edge into node " << v;
+    EXPECT_LE((e.x.front() - r.tree.node(n.parent).state).cwiseAbs().maxCoeff(), 1e-6);
   }
   const Trajectory path = r.tree.PathTo(r.goal_node);
   const absl::Status check =

@@ -88,8 +88,14 @@ class FmtSearch {
           ConnectOutcome::kConnected) {
         continue;
       }
-      node_of_[y] = tree_.AddChild(*problem_.system, parent, std::move(edge_));
-      edge_ = Edge();
+      // A closed-form edge stays unsampled in the tree (edge_'s samples are
+      // scratch for the next connection); the others move in.
+      if (edge_.sampler.has_value()) {
+        node_of_[y] = tree_.AddChildUnsampled(*problem_.system, parent, edge_);
+      } else {
+        node_of_[y] = tree_.AddChild(*problem_.system, parent, std::move(edge_));
+        edge_ = Edge();
+      }
       new_open_.push_back(y);
       if (y == SampleSet::kGoal) return true;
     }

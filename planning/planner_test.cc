@@ -61,7 +61,7 @@ TEST_P(PlannerContractTest, SolvesAndPassesTheIndependentCheck) {
   for (int i = 1; i < r.tree.size(); ++i) {
     const TreeNode& n = r.tree.node(i);
     EXPECT_NEAR(n.cost, r.tree.node(n.parent).cost + n.edge.cost, 1e-9 * (1 + n.cost));
-    EXPECT_NEAR(n.edge.cost, TrajectoryCost(p->problem().cost, n.edge.trajectory),
+    EXPECT_NEAR(n.edge.cost, TrajectoryCost(p->problem().cost, r.tree.EdgeTrajectory(i)),
                 1e-9 * (1 + n.edge.cost));
   }
   EXPECT_GT(r.stats.segcost_evaluations, 0);

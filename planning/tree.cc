@@ -38,6 +38,22 @@ int Tree::AddRoot(const System& system, const StateVector& state) {
 
 int Tree::AddChild(const System& system, int parent, Edge edge) {
   CheckEdge(system, parent, edge);
+  return Attach(system, parent, std::move(edge));
+}
+
+int Tree::AddChildUnsampled(const System& system, int parent, const Edge& edge) {
+  KINOPLAN_CHECK(edge.sampler.has_value()) << "an unsampled edge needs its sampler";
+  CheckEdge(system, parent, edge);
+  Edge kept;  // everything but the samples
+  kept.end_state = edge.end_state;
+  kept.cost = edge.cost;
+  kept.duration = edge.duration;
+  kept.end_error = edge.end_error;
+  kept.sampler = edge.sampler;
+  return Attach(system, parent, std::move(kept));
+}
+
+int Tree::Attach(const System& system, int parent, Edge edge) {
   TreeNode n;
   n.state = edge.end_state;
   n.position = system.Position(n.state);
@@ -109,11 +125,20 @@ bool Tree::IsAncestor(int ancestor, int node) const {
   return false;
 }
 
+Trajectory Tree::EdgeTrajectory(int node) const {
+  KINOPLAN_CHECK(node > 0 && node < size()) << node;
+  const Edge& edge = nodes_[node].edge;
+  if (!edge.trajectory.empty()) return edge.trajectory;
+  Trajectory out;
+  edge.sampler.Sample(&out);
+  return out;
+}
+
 Trajectory Tree::PathTo(int node) const {
   const std::vector<int> path = PathNodes(node);
   Trajectory out;
   for (size_t k = 1; k < path.size(); ++k) {
-    const Trajectory& e = nodes_[path[k]].edge.trajectory;
+    const Trajectory e = EdgeTrajectory(path[k]);
     if (out.empty()) {
       out = e;
       // Start exactly at the root's state.

@@ -77,6 +77,58 @@ TEST(Tree, CostsPathsAndRewiring) {
   EXPECT_TRUE(tree.node(a).children.empty());
 }
 
+// Equal bit for bit (operator== on doubles), not merely close.
+void ExpectSameSamples(const Trajectory& a, const Trajectory& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (int i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a.t[i], b.t[i]) << i;
+    EXPECT_EQ(a.x[i], b.x[i]) << i;
+    EXPECT_EQ(a.u[i], b.u[i]) << i;
+  }
+}
+
+TEST(Tree, UnsampledEdgesGiveTheSteeredSamples) {
+  auto p = LoadPlanningSetup("data/scenarios/di_forest.json", {}).value();
+  const System& sys = p->system();
+  Steering& steer = p->steering();
+  Tree sampled, unsampled;
+  sampled.AddRoot(sys, S(1, 1, 0.5, -0.2));
+  unsampled.AddRoot(sys, S(1, 1, 0.5, -0.2));
+  // One reused scratch edge, as a planner's loop has it: PFF, then a full
+  // TPBVP from the new node.
+  Edge scratch;
+  ASSERT_TRUE(steer.SteerPartial(sampled.node(0).state, {4, 2}, &scratch));
+  ASSERT_TRUE(scratch.sampler.has_value());
+  const int a = sampled.AddChild(sys, 0, scratch);
+  EXPECT_EQ(unsampled.AddChildUnsampled(sys, 0, scratch), a);
+  EXPECT_TRUE(unsampled.node(a).edge.trajectory.empty());
+  EXPECT_FALSE(scratch.trajectory.empty());  // the caller's edge is left as it was
+  ASSERT_TRUE(steer.SteerFull(sampled.node(a).state, S(6, 5, -0.3, 1.0), &scratch));
+  const int b = sampled.AddChild(sys, a, scratch);
+  EXPECT_EQ(unsampled.AddChildUnsampled(sys, a, scratch), b);
+
+  for (int v : {a, b}) {
+    EXPECT_EQ(unsampled.node(v).state, sampled.node(v).state);
+    EXPECT_EQ(unsampled.node(v).cost, sampled.node(v).cost);
+    ExpectSameSamples(unsampled.EdgeTrajectory(v), sampled.node(v).edge.trajectory);
+    ExpectSameSamples(sampled.EdgeTrajectory(v), sampled.node(v).edge.trajectory);
+  }
+  ExpectSameSamples(unsampled.PathTo(b), sampled.PathTo(b));
+  EXPECT_NEAR(TrajectoryCost(p->problem().cost, unsampled.EdgeTrajectory(b)),
+              unsampled.node(b).edge.cost, 1e-9);
+}
+
+TEST(TreeDeathTest, UnsampledNeedsASampler) {
+  auto p = LoadPlanningSetup("data/scenarios/di_forest.json", {}).value();
+  const System& sys = p->system();
+  Tree tree;
+  tree.AddRoot(sys, S(1, 1, 0, 0));
+  Edge e;
+  ASSERT_TRUE(p->steering().SteerPartial(tree.node(0).state, {3, 1}, &e));
+  e.sampler = EdgeSampler();
+  EXPECT_DEATH(tree.AddChildUnsampled(sys, 0, e), "needs its sampler");
+}
+
 TEST(TreeDeathTest, RefusesCyclesAndDetachedEdges) {
   auto p = LoadPlanningSetup("data/scenarios/di_forest.json", {}).value();
   const System& sys = p->system();

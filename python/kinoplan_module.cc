@@ -165,9 +165,9 @@ struct PlanResult {
   }
   py::object TreePaths() const {
     py::list paths;
-    for (const TreeNode& node : raw().tree.nodes()) {
-      if (node.parent < 0) continue;
-      const Trajectory& tr = node.edge.trajectory;
+    const Tree& tree = raw().tree;
+    for (int i = 1; i < tree.size(); ++i) {
+      const Trajectory tr = tree.EdgeTrajectory(i);
       Array p({tr.size(), 2});
       for (int i = 0; i < tr.size(); ++i) {
         const Eigen::Vector2d q = run->setup->system().Position(tr.x[i]);

@@ -137,7 +137,32 @@ class DoubleIntegratorSteering final : public Steering {
     edge->cost = arc.cost;
     edge->duration = arc.duration;
     edge->end_error = 0.0;
+    EncodeArc(arc, options_.sample_dt, edge->sampler.params);
+    edge->sampler.sample = &SampleEncodedArc;
     return true;
+  }
+
+  // The EdgeSampler encoding: from, to, u0, u1, duration, sample_dt.
+  static constexpr int kArcParams = 6 * D + 2;
+  static_assert(kArcParams <= EdgeSampler::kMaxParams, "arc parameters");
+  static void EncodeArc(const di::Arc<D>& arc, double sample_dt, double* p) {
+    Eigen::Map<State>{p} = arc.from;
+    Eigen::Map<State>{p + 2 * D} = arc.to;
+    Eigen::Map<Control>{p + 4 * D} = arc.u0;
+    Eigen::Map<Control>{p + 5 * D} = arc.u1;
+    p[6 * D] = arc.duration;
+    p[6 * D + 1] = sample_dt;
+  }
+  // The same samples as Fill's arc.Sample (the arc's fields copied exactly).
+  static void SampleEncodedArc(const double* p, Trajectory* out) {
+    di::Arc<D> arc;
+    arc.from = Eigen::Map<const State>(p);
+    arc.to = Eigen::Map<const State>(p + 2 * D);
+    arc.u0 = Eigen::Map<const Control>(p + 4 * D);
+    arc.u1 = Eigen::Map<const Control>(p + 5 * D);
+    arc.duration = p[6 * D];
+    arc.cost = 0.0;  // feasible (Sample's check); the samples do not depend on it
+    arc.Sample(p[6 * D + 1], out);
   }
 
   const DoubleIntegrator<D>& system_;

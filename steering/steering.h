@@ -42,13 +42,39 @@
 
 namespace kinoplan {
 
+// What regenerates a closed-form edge's samples without the steering that
+// made it (the double integrator's arcs): Sample(&traj) writes exactly the
+// samples the steering wrote, bit for bit. Lets a planner keep the edges of
+// its tree unsampled (planning/tree.h's AddChildUnsampled) and sample only
+// those it outputs. No allocation: the parameters live in the object.
+struct EdgeSampler {
+  static constexpr int kMaxParams = 2 * kMaxStateDim + 2 * kMaxControlDim + 2;
+  using Fn = void (*)(const double* params, Trajectory* out);
+
+  // Whether there is a closed form (false: only the sampled trajectory).
+  bool has_value() const { return sample != nullptr; }
+  // Overwrites *out with the edge's samples. Only when has_value().
+  void Sample(Trajectory* out) const {
+    KINOPLAN_CHECK(has_value() && out != nullptr);
+    sample(params, out);
+  }
+
+  Fn sample = nullptr;         // the steering's sampling function
+  double params[kMaxParams]{};  // its arguments, in its own encoding
+};
+
 // One steered connection.
 struct Edge {
-  Trajectory trajectory;   // t from 0 to duration, x[0] = from, x.back() = end_state
+  // t from 0 to duration, x[0] = from, x.back() = end_state. Empty in a tree
+  // node added with Tree::AddChildUnsampled (Tree::EdgeTrajectory samples it).
+  Trajectory trajectory;
   StateVector end_state;   // where the steering really ended
   double cost = 0.0;       // true integral of the running cost along trajectory
   double duration = 0.0;   // final time chosen by the steering
   double end_error = 0.0;  // |position(end_state) - target position|; 0 when exact
+  // Set by closed-form steering (cleared by every Steer* call otherwise):
+  // regenerates `trajectory`.
+  EdgeSampler sampler;
 };
 
 class Steering {
@@ -89,6 +115,7 @@ class Steering {
   bool SteerPartial(const StateVector& from, const Eigen::Vector2d& to, Edge* edge) {
     CheckState(from);
     KINOPLAN_CHECK(edge != nullptr);
+    edge->sampler.sample = nullptr;
     return DoSteerPartial(from, to, edge);
   }
 
@@ -105,6 +132,7 @@ class Steering {
     CheckState(to);
     KINOPLAN_CHECK(edge != nullptr);
     KINOPLAN_CHECK(supports_full()) << system().name() << " has no full-state steering";
+    edge->sampler.sample = nullptr;
     return DoSteerFull(from, to, edge);
   }
 

@@ -177,7 +177,8 @@ PlannerResult ForPicture(const System& system, const PlannerResult& r, double sp
     stack.pop_back();
     for (int child : r.tree.node(from).children) {
       Edge e = r.tree.node(child).edge;
-      e.trajectory = Thin(system, e.trajectory, spacing);
+      e.trajectory = Thin(system, r.tree.EdgeTrajectory(child), spacing);
+      e.sampler = EdgeSampler();  // the thinned samples are the drawing's edge
       stack.push_back({child, p.tree.AddChild(system, to, std::move(e))});
     }
   }

@@ -89,7 +89,7 @@ std::string PlanSvg(const Scenario& scenario, const System& system, const Planne
                           v.X(p.x()), v.Y(p.y()));
   }
   for (int i = 1; i < result.tree.size(); ++i) {
-    s += Polyline(v, Positions(system, result.tree.node(i).edge.trajectory),
+    s += Polyline(v, Positions(system, result.tree.EdgeTrajectory(i)),
                   "stroke:#6a8fbf;stroke-width:0.7;stroke-opacity:0.75", /*stride=*/2);
   }
   if (result.solved()) {
