@@ -156,10 +156,19 @@ bool CollisionChecker::SegmentFree(const Eigen::Vector2d& a, const Eigen::Vector
 bool CollisionChecker::PathFree(absl::Span<const Eigen::Vector2d> points) const {
   if (points.empty()) return true;
   if (points.size() == 1) return PointFree(points[0]);
+  // The open workspace is convex and every point ends a segment: all
+  // segments lie in it iff all points do (NaN fails), tested once per point
+  // instead of twice per segment (the same verdicts).
+  bool inside = true;
+  for (const Eigen::Vector2d& p : points) {
+    inside &= p.x() > workspace_min_.x() && p.x() < workspace_max_.x() &&
+              p.y() > workspace_min_.y() && p.y() < workspace_max_.y();
+  }
+  if (!inside) return false;
   // Without the grid, only the obstacles whose boxes meet the path's
   // bounding box can pass a segment's bounding-box test: each segment is
-  // tested against those alone (the same verdicts, fewer tests; a
-  // non-finite point fails the workspace test first).
+  // tested against those alone (the same verdicts, fewer tests), and a path
+  // whose box meets none is free.
   Disc near_discs[kScanUpTo];
   RoundedBox near_boxes[kScanUpTo];
   absl::Span<const Disc> discs = discs_;
@@ -183,14 +192,12 @@ bool CollisionChecker::PathFree(absl::Span<const Eigen::Vector2d> points) const 
     for (const RoundedBox& b : boxes_) {
       if (overlaps(b.box)) near_boxes[nb++] = b;
     }
+    if (nd == 0 && nb == 0) return true;
     discs = absl::MakeConstSpan(near_discs, nd);
     boxes = absl::MakeConstSpan(near_boxes, nb);
   }
   for (std::size_t i = 0; i + 1 < points.size(); ++i) {
-    if (!SegmentInWorkspace(points[i], points[i + 1]) ||
-        !SegmentMisses(points[i], points[i + 1], discs, boxes)) {
-      return false;
-    }
+    if (!SegmentMisses(points[i], points[i + 1], discs, boxes)) return false;
   }
   return true;
 }
