@@ -17,6 +17,20 @@ void DensifyPositions(const System& system, const Trajectory& traj, double resol
   // f at sample `f_sample` (reused as the next interval's start).
   StateVector f_start;
   int f_sample = -1;
+  // The Hermite weights (h00, h10, h01, h11) at s = k / steps, k = 1 ..
+  // steps - 1, for the last `steps` seen: the intervals of an edge sampled
+  // at equal steps share them (the same expressions, so the same bits).
+  constexpr int kCachedSteps = 64;
+  double weights[kCachedSteps][4];
+  int cached_steps = 0;
+  auto hermite = [](int k, int steps, double* h) {
+    const double s = static_cast<double>(k) / steps;
+    const double s2 = s * s, s3 = s2 * s;
+    h[0] = 2 * s3 - 3 * s2 + 1;
+    h[1] = s3 - 2 * s2 + s;
+    h[2] = -2 * s3 + 3 * s2;
+    h[3] = s3 - s2;
+  };
   for (int i = 0; i + 1 < traj.size(); ++i) {
     const double h = traj.t[i + 1] - traj.t[i];
     if (h <= 0) continue;  // a control jump: same point
@@ -30,12 +44,19 @@ void DensifyPositions(const System& system, const Trajectory& traj, double resol
       const StateVector f1 = system.Derivative(traj.x[i + 1], traj.u[i + 1]);
       const Eigen::Vector2d m0 = h * Eigen::Vector2d(f0[idx[0]], f0[idx[1]]);
       const Eigen::Vector2d m1 = h * Eigen::Vector2d(f1[idx[0]], f1[idx[1]]);
+      const bool cache = steps <= kCachedSteps;
+      if (cache && steps != cached_steps) {
+        for (int k = 1; k < steps; ++k) hermite(k, steps, weights[k]);
+        cached_steps = steps;
+      }
       for (int k = 1; k < steps; ++k) {
-        const double s = static_cast<double>(k) / steps;
-        const double s2 = s * s, s3 = s2 * s;
-        const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s;
-        const double h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
-        out->push_back(h00 * p0 + h10 * m0 + h01 * p1 + h11 * m1);
+        double fresh[4];
+        const double* h = weights[k];
+        if (!cache) {
+          hermite(k, steps, fresh);
+          h = fresh;
+        }
+        out->push_back(h[0] * p0 + h[1] * m0 + h[2] * p1 + h[3] * m1);
       }
       f_start = f1;
       f_sample = i + 1;
