@@ -307,10 +307,14 @@ void ChunkLocalMinima(double w, const double* k1, const double* k2, const double
       out[i] = FreeTimeLocalMinima(w, k1[i], k2[i], k3[i]);
       continue;
     }
-    FreeTimeCandidates c;
-    if (have_low[i]) c.time[c.count++] = r_low[i];
-    if (have_high[i] && !(have_low[i] && r_high[i] == r_low[i])) c.time[c.count++] = r_high[i];
-    out[i] = c;
+    // Written field by field (a local copied whole stalls on store
+    // forwarding): the low root first, the high one unless equal to it.
+    const bool low = have_low[i];
+    const bool high = have_high[i] && !(low && r_high[i] == r_low[i]);
+    FreeTimeCandidates& c = out[i];
+    c.time[0] = low ? r_low[i] : (high ? r_high[i] : 0.0);
+    c.time[1] = low && high ? r_high[i] : 0.0;
+    c.count = low + high;
   }
 }
 
