@@ -2,11 +2,29 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "base/check.h"
 
 namespace kinoplan {
+namespace {
+
+// std::merge of two ascending runs without its data-dependent branch (which
+// run gives the next id is a coin flip for the branch predictor; the ids are
+// distinct, so the result is the same).
+void MergeRuns(const int* a, const int* a_end, const int* b, const int* b_end, int* out) {
+  while (a < a_end && b < b_end) {
+    const bool take_b = *b < *a;
+    *out++ = take_b ? *b : *a;
+    a += !take_b;
+    b += take_b;
+  }
+  out = std::copy(a, a_end, out);
+  std::copy(b, b_end, out);
+}
+
+}  // namespace
 
 NeighborIndex::NeighborIndex(const Eigen::Vector2d& min, const Eigen::Vector2d& max,
                              double cell_size)
@@ -72,6 +90,8 @@ void NeighborIndex::Insert(int id, const Eigen::Vector2d& position) {
                               [](int v, const Item& it) { return v < it.id; }),
              Item{id, position});
   }
+  min_id_ = count_ == 0 ? id : std::min(min_id_, id);
+  max_id_ = count_ == 0 ? id : std::max(max_id_, id);
   ++count_;
 }
 
@@ -91,8 +111,11 @@ void NeighborIndex::Radius(const Eigen::Vector2d& query, double r,
   for (int cy = y0; cy <= y1; ++cy) {
     for (int cx = x0; cx <= x1; ++cx) block += Cell(cx, cy).size();
   }
-  // Twice the room: the second half is the merge buffer.
-  out->resize(2 * block);
+  // Few possible ids: a bitmap of them after the block (words of 32 ids);
+  // otherwise twice the room, the second half being the merge buffer.
+  const size_t words = max_id_ >= 0 ? static_cast<size_t>(max_id_) / 32 + 1 : 0;
+  const bool bitmap = count_ > 0 && min_id_ >= 0 && words <= block + 16;
+  out->resize(bitmap ? block + words : 2 * block);
   int* o = out->data();
   size_t kept = 0;
   // Each cell's kept ids are an ascending run (cells are sorted by id).
@@ -109,6 +132,20 @@ void NeighborIndex::Radius(const Eigen::Vector2d& query, double r,
       }
     }
   }
+  if (bitmap) {
+    // int and uint32_t may alias (signed / unsigned of one type).
+    uint32_t* bits = reinterpret_cast<uint32_t*>(o + block);
+    std::fill(bits, bits + words, 0u);
+    for (size_t j = 0; j < kept; ++j) bits[o[j] >> 5] |= 1u << (o[j] & 31);
+    size_t k = 0;
+    for (size_t w = 0; w < words; ++w) {
+      for (uint32_t x = bits[w]; x != 0; x &= x - 1) {
+        o[k++] = static_cast<int>(w * 32 + __builtin_ctz(x));
+      }
+    }
+    out->resize(kept);
+    return;
+  }
   if (cells > kMaxRuns) {
     out->resize(kept);
     std::sort(out->begin(), out->end());
@@ -123,7 +160,7 @@ void NeighborIndex::Radius(const Eigen::Vector2d& query, double r,
     for (int j = 0; j < runs; j += 2) {
       const size_t b = bound[j], e = bound[std::min(j + 2, runs)];
       if (j + 1 < runs) {
-        std::merge(src + b, src + bound[j + 1], src + bound[j + 1], src + e, dst + b);
+        MergeRuns(src + b, src + bound[j + 1], src + bound[j + 1], src + e, dst + b);
       } else {
         std::copy(src + b, src + e, dst + b);
       }

@@ -14,7 +14,12 @@
 // clamped to its border cells (still found, just in a border cell).
 // Results are sorted by id so that planners iterate them deterministically:
 // every cell is kept sorted by id (O(1) for ascending inserts, the planners'
-// case), so a query merges the block's per-cell runs instead of sorting.
+// case), so a query merges the block's per-cell runs instead of sorting;
+// when the ids are few (non-negative, a bitmap of ids 0 .. largest is at
+// most (points in the block + 16) words of 32 bits, e.g. a planner's 1000
+// samples) it marks them in that bitmap and reads it in order instead (no
+// merge dependency chain).
+// Either way the answer is the same.
 // The answers never depend on the cell size (only their cost does), so a
 // caller whose query radius shrinks as it inserts (RRT*) may Regrid at will.
 #ifndef KINOPLAN_PLANNING_NEIGHBOR_INDEX_H_
@@ -66,6 +71,7 @@ class NeighborIndex {
   double cell_;
   int nx_, ny_;
   int count_ = 0;
+  int min_id_ = 0, max_id_ = -1;  // over the inserted ids (max < min: none)
   std::vector<std::vector<Item>> cells_;
 };
 

@@ -116,6 +116,31 @@ TEST(NeighborIndex, IdsInsertedInAnyOrderComeOutAscending) {
   }
 }
 
+TEST(NeighborIndex, SparseAndNegativeIdsTakeTheMergeAndStillComeOutAscending) {
+  // Ids far apart (a bitmap of them would be huge) or negative: the query
+  // merges the cells' runs; dense ids take the bitmap. Same answers.
+  Rng rng(5);
+  for (int scale : {1, 1000, -3}) {
+    NeighborIndex index({0, 0}, {10, 10}, 1.0);
+    std::vector<Eigen::Vector2d> pts(800);
+    for (int i = 0; i < 800; ++i) {
+      pts[i] = {UniformIn(&rng, 0, 10), UniformIn(&rng, 0, 10)};
+      index.Insert(scale * i, pts[i]);
+    }
+    for (int k = 0; k < 100; ++k) {
+      const Eigen::Vector2d q(UniformIn(&rng, 0, 10), UniformIn(&rng, 0, 10));
+      for (double r : {0.4, 1.0, 2.5}) {
+        std::vector<int> want;
+        for (int i : BruteRadius(pts, q, r)) want.push_back(scale * i);
+        std::sort(want.begin(), want.end());
+        std::vector<int> got;
+        index.Radius(q, r, &got);
+        EXPECT_EQ(got, want) << "scale " << scale << " r " << r;
+      }
+    }
+  }
+}
+
 TEST(NeighborIndex, EmptyAndExactBoundary) {
   NeighborIndex index({0, 0}, {1, 1}, 0.5);
   EXPECT_EQ(index.Nearest({0.5, 0.5}), -1);
