@@ -167,11 +167,12 @@ double PffCost(const typename DoubleIntegrator<D>::State& from,
 // `from` (2D x n states; costs has n entries), bit for bit: the columns are
 // taken in chunks, their quartics solved in SIMD lanes
 // (FreeTimeLocalMinimaBatch); coincident, rescaled and w <= 0 cases go
-// through PffCost itself. No allocation.
+// through PffCost itself. With `durations` (n entries), durations[i] is
+// PffCost's arrival time, bit for bit as well. No allocation.
 template <int D>
 void PffCostBatch(const Eigen::Ref<const Eigen::MatrixXd>& from, const Eigen::Vector2d& target,
                   const typename DoubleIntegrator<D>::Control& r, double w,
-                  Eigen::Ref<Eigen::VectorXd> costs) {
+                  Eigen::Ref<Eigen::VectorXd> costs, double* durations = nullptr) {
   using State = typename DoubleIntegrator<D>::State;
   KINOPLAN_CHECK(from.rows() == 2 * D && from.cols() == costs.size())
       << from.rows() << " x " << from.cols() << " states, " << costs.size() << " costs";
@@ -191,14 +192,15 @@ void PffCostBatch(const Eigen::Ref<const Eigen::MatrixXd>& from, const Eigen::Ve
           continue;
         }
       }
-      costs[i] = PffCost<D, 2>(x, target, r, w);
+      costs[i] = PffCost<D, 2>(x, target, r, w, durations != nullptr ? &durations[i] : nullptr);
     }
     FreeTimeLocalMinimaBatch(w, absl::MakeConstSpan(k1, m), absl::MakeConstSpan(k2, m),
                              absl::MakeConstSpan(k3, m), absl::MakeSpan(candidates, m));
     for (int j = 0; j < m; ++j) {
       const State x = from.col(column[j]);
-      costs[column[j]] =
-          internal::PffBestCandidate<D, 2>(x, target, r, w, candidates[j], nullptr);
+      costs[column[j]] = internal::PffBestCandidate<D, 2>(
+          x, target, r, w, candidates[j],
+          durations != nullptr ? &durations[column[j]] : nullptr);
     }
   }
 }
@@ -233,11 +235,28 @@ Arc<D> PffArcAtTime(const typename DoubleIntegrator<D>::State& from,
 // The optimal arc (free T and final velocity). Infeasible (cost +inf) when
 // w <= 0 and the positions differ.
 template <int D, int K = D>
+Arc<D> SolvePffWithCost(const typename DoubleIntegrator<D>::State& from,
+                        const Eigen::Matrix<double, K, 1>& target,
+                        const typename DoubleIntegrator<D>::Control& r, double w, double J,
+                        double T);
+
+template <int D, int K = D>
 Arc<D> SolvePff(const typename DoubleIntegrator<D>::State& from,
                 const Eigen::Matrix<double, K, 1>& target,
                 const typename DoubleIntegrator<D>::Control& r, double w) {
   double T = 0.0;
   const double J = PffCost<D, K>(from, target, r, w, &T);
+  return SolvePffWithCost<D, K>(from, target, r, w, J, T);
+}
+
+// SolvePff given what PffCost returned for the same arguments (J and its
+// arrival time T, e.g. from PffCostBatch's durations): the same arc, bit for
+// bit, without solving the quartic again.
+template <int D, int K>
+Arc<D> SolvePffWithCost(const typename DoubleIntegrator<D>::State& from,
+                        const Eigen::Matrix<double, K, 1>& target,
+                        const typename DoubleIntegrator<D>::Control& r, double w, double J,
+                        double T) {
   if (!(J < std::numeric_limits<double>::infinity()) || T == 0.0) {
     Arc<D> arc;
     arc.from = from;

@@ -312,13 +312,29 @@ void ExpectBatchEqualsScalar(std::mt19937_64& rng, int columns, double pos, doub
   }
   Eigen::VectorXd costs(columns);
   PffCostBatch<D>(from, target, r, w, costs);
+  Eigen::VectorXd with_t(columns);
+  std::vector<double> durations(columns, -1.0);
+  PffCostBatch<D>(from, target, r, w, with_t, durations.data());
   for (int i = 0; i < columns; ++i) {
     const State x = from.col(i);
-    const double scalar = PffCost<D, 2>(x, target, r, w);
+    double T = -1.0;
+    const double scalar = PffCost<D, 2>(x, target, r, w, &T);
     // Bit for bit (== also holds for +inf; PffCost never returns NaN).
     ASSERT_EQ(std::memcmp(&costs[i], &scalar, sizeof scalar), 0)
         << "column " << i << " of " << columns << ": batch " << costs[i] << " scalar " << scalar
         << " from " << x.transpose() << " to " << target.transpose() << " w " << w;
+    ASSERT_EQ(std::memcmp(&with_t[i], &scalar, sizeof scalar), 0) << "column " << i;
+    ASSERT_EQ(std::memcmp(&durations[i], &T, sizeof T), 0)
+        << "column " << i << ": batch T " << durations[i] << " scalar T " << T;
+    // The arc from the batch's J and T is SolvePff's, bit for bit.
+    const Arc<D> want = SolvePff<D, 2>(x, target, r, w);
+    const Arc<D> got = SolvePffWithCost<D, 2>(x, target, r, w, with_t[i], durations[i]);
+    ASSERT_EQ(std::memcmp(&want.cost, &got.cost, sizeof got.cost), 0) << i;
+    if (!want.feasible()) continue;
+    ASSERT_EQ(want.duration, got.duration) << i;
+    ASSERT_EQ(want.to, got.to) << i;
+    ASSERT_EQ(want.u0, got.u0) << i;
+    ASSERT_EQ(want.u1, got.u1) << i;
   }
 }
 

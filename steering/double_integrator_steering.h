@@ -13,7 +13,11 @@
 // workspace position fixed (axes 0 and 1; for D > 2 the other axes are
 // free). SegCostFull / SteerFull: di::TpbvpCost / di::SolveTpbvp. All exact:
 // SegCost* equals the cost of the matching Steer* edge, and
-// partial_is_exact() and supports_full() are true.
+// partial_is_exact() and supports_full() are true. SteerPartial from a state
+// of the last SegCostPartialBatch to its target (a planner connecting the
+// best parent it ranked) reuses that batch's cost and arrival time instead
+// of solving the quartic again: the same arc bit for bit (the batch equals
+// PffCost bit for bit), ~one scalar SegCost less per connection.
 //
 // Edges: trajectory.t from 0 to T at n = ceil(T / sample_dt) equal steps,
 // x[0] == from exactly, x.back() == end_state exactly (the target for the
@@ -31,8 +35,11 @@
 #ifndef KINOPLAN_STEERING_DOUBLE_INTEGRATOR_STEERING_H_
 #define KINOPLAN_STEERING_DOUBLE_INTEGRATOR_STEERING_H_
 
+#include <cstring>
+#include <limits>
 #include <memory>
 #include <utility>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -112,11 +119,26 @@ class DoubleIntegratorSteering final : public Steering {
   void DoSegCostPartialBatch(const Eigen::Ref<const Eigen::MatrixXd>& from,
                              const Eigen::Vector2d& to,
                              Eigen::Ref<Eigen::VectorXd> costs) override {
-    di::PffCostBatch<D>(from, to, r_, w_, costs);
+    const Eigen::Index n = from.cols();
+    if (last_batch_.from.cols() < n) {
+      last_batch_.from.resize(2 * D, 2 * n);
+      last_batch_.durations.resize(2 * n);
+    }
+    di::PffCostBatch<D>(from, to, r_, w_, costs, last_batch_.durations.data());
+    last_batch_.from.leftCols(n) = from;
+    last_batch_.costs.assign(costs.data(), costs.data() + n);
+    last_batch_.to = to;
   }
   bool DoSteerPartial(const StateVector& from, const Eigen::Vector2d& to,
                       Edge* edge) override {
     const State x0 = from;
+    // A planner steers to the target of its last batch from one of its
+    // states (the best parent): take that column's J and T.
+    if (const int j = last_batch_.Find(x0, to); j >= 0) {
+      return Fill(di::SolvePffWithCost<D, 2>(x0, to, r_, w_, last_batch_.costs[j],
+                                             last_batch_.durations[j]),
+                  edge);
+    }
     return Fill(di::SolvePff<D, 2>(x0, to, r_, w_), edge);
   }
   double DoSegCostFull(const StateVector& from, const StateVector& to,
@@ -164,6 +186,27 @@ class DoubleIntegratorSteering final : public Steering {
     arc.cost = 0.0;  // feasible (Sample's check); the samples do not depend on it
     arc.Sample(p[6 * D + 1], out);
   }
+
+  // The last SegCostPartialBatch: its states, target, costs and arrival
+  // times (PffCost's bit for bit, so SolvePffWithCost from them is SolvePff's
+  // arc). Capacity reused: no allocation once grown.
+  struct LastBatch {
+    Eigen::MatrixXd from;  // 2D x capacity; the first costs.size() columns
+    Eigen::Vector2d to = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+    std::vector<double> costs, durations;
+
+    // The column whose state is `x` bit for bit when `target` is `to`; -1 if none.
+    int Find(const State& x, const Eigen::Vector2d& target) const {
+      if (std::memcmp(target.data(), to.data(), sizeof(double) * 2) != 0) return -1;
+      for (size_t j = 0; j < costs.size(); ++j) {
+        if (std::memcmp(from.col(j).data(), x.data(), sizeof(double) * 2 * D) == 0) {
+          return static_cast<int>(j);
+        }
+      }
+      return -1;
+    }
+  };
+  LastBatch last_batch_;
 
   const DoubleIntegrator<D>& system_;
   RunningCost cost_;

@@ -148,6 +148,44 @@ TYPED_TEST(DiSteeringTest, BatchEqualsOneByOne) {
   }
 }
 
+// SteerPartial after a batch (which then reuses the batch's J and T) gives
+// the edge a fresh steering solves, bit for bit, for the batch's states and
+// target, and for states and targets not in it.
+TYPED_TEST(DiSteeringTest, SteerAfterABatchEqualsAFreshSolve) {
+  constexpr int D = TypeParam::D;
+  DoubleIntegrator<D> di;
+  DoubleIntegratorSteering<D> batched(di, MakeCost<D>(1.5, 0.5));
+  DoubleIntegratorSteering<D> fresh(di, MakeCost<D>(1.5, 0.5));
+  std::mt19937_64 rng(5);
+  for (int trial = 0; trial < 50; ++trial) {
+    Eigen::MatrixXd from(2 * D, 1 + trial % 40);
+    for (int i = 0; i < from.cols(); ++i) from.col(i) = RandomStateVector(rng, D, 5.0, 2.0);
+    std::uniform_real_distribution<double> u(-5.0, 5.0);
+    const Eigen::Vector2d to(u(rng), u(rng));
+    Eigen::VectorXd costs(from.cols());
+    batched.SegCostPartialBatch(from, to, costs);
+    for (int i = 0; i <= from.cols(); ++i) {
+      // Column i, then (i == cols) a state of no batch; the batch's target,
+      // and for even i another one.
+      const StateVector x =
+          i < from.cols() ? StateVector(from.col(i)) : RandomStateVector(rng, D, 5.0, 2.0);
+      const Eigen::Vector2d target = i % 2 == 0 ? to : Eigen::Vector2d(to + Eigen::Vector2d(1, 1));
+      Edge a, b;
+      ASSERT_EQ(batched.SteerPartial(x, target, &a), fresh.SteerPartial(x, target, &b));
+      ASSERT_EQ(a.cost, b.cost) << trial << " " << i;
+      ASSERT_EQ(a.duration, b.duration);
+      ASSERT_EQ(a.end_state, b.end_state);
+      ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
+      for (int k = 0; k < a.trajectory.size(); ++k) {
+        ASSERT_EQ(a.trajectory.t[k], b.trajectory.t[k]);
+        ASSERT_EQ(a.trajectory.x[k], b.trajectory.x[k]);
+        ASSERT_EQ(a.trajectory.u[k], b.trajectory.u[k]);
+      }
+      if (i < from.cols() && i % 2 == 0) ASSERT_EQ(a.cost, costs[i]);
+    }
+  }
+}
+
 TYPED_TEST(DiSteeringTest, AlreadyThereIsAOneSampleEdge) {
   constexpr int D = TypeParam::D;
   DoubleIntegrator<D> di;
