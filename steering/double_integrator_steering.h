@@ -125,7 +125,10 @@ class DoubleIntegratorSteering final : public Steering {
       last_batch_.durations.resize(2 * n);
     }
     di::PffCostBatch<D>(from, to, r_, w_, costs, last_batch_.durations.data());
-    last_batch_.from.leftCols(n) = from;
+    for (Eigen::Index j = 0; j < n; ++j) {  // fixed-size column copies
+      Eigen::Map<Eigen::Matrix<double, 2 * D, 1>>{last_batch_.from.col(j).data()} =
+          Eigen::Map<const Eigen::Matrix<double, 2 * D, 1>>{from.col(j).data()};
+    }
     last_batch_.costs.assign(costs.data(), costs.data() + n);
     last_batch_.to = to;
   }
