@@ -118,17 +118,6 @@ TEST(Tree, UnsampledEdgesGiveTheSteeredSamples) {
               unsampled.node(b).edge.cost, 1e-9);
 }
 
-TEST(TreeDeathTest, UnsampledNeedsASampler) {
-  auto p = LoadPlanningSetup("data/scenarios/di_forest.json", {}).value();
-  const System& sys = p->system();
-  Tree tree;
-  tree.AddRoot(sys, S(1, 1, 0, 0));
-  Edge e;
-  ASSERT_TRUE(p->steering().SteerPartial(tree.node(0).state, {3, 1}, &e));
-  e.sampler = EdgeSampler();
-  EXPECT_DEATH(tree.AddChildUnsampled(sys, 0, e), "needs its sampler");
-}
-
 TEST(TreeDeathTest, RefusesCyclesAndDetachedEdges) {
   auto p = LoadPlanningSetup("data/scenarios/di_forest.json", {}).value();
   const System& sys = p->system();
@@ -137,6 +126,11 @@ TEST(TreeDeathTest, RefusesCyclesAndDetachedEdges) {
   Edge e;
   ASSERT_TRUE(p->steering().SteerPartial(S(5, 5, 0, 0), {6, 6}, &e));
   EXPECT_DEATH(tree.AddChild(sys, 0, e), "starts");
+  EXPECT_DEATH(tree.AddChildUnsampled(sys, 0, e), "starts");
+  Edge no_sampler;
+  ASSERT_TRUE(p->steering().SteerPartial(tree.node(0).state, {3, 1}, &no_sampler));
+  no_sampler.sampler = EdgeSampler();
+  EXPECT_DEATH(tree.AddChildUnsampled(sys, 0, no_sampler), "needs its sampler");
   Edge ok1, ok2;
   ASSERT_TRUE(p->steering().SteerPartial(tree.node(0).state, {2, 1}, &ok1));
   const int a = tree.AddChild(sys, 0, ok1);
