@@ -400,6 +400,7 @@ cc_library(
     hdrs = ["setup.h"],
     deps = [
         ":problem",
+        ":sampler",
         ":scenario_limits",
         "//collision:collision_checker",
         "//collision:scenario",
@@ -441,6 +442,9 @@ cc_test(
         "//models:car",
     ],
     deps = [
+        ":fmt_star",
+        ":planner_testing",
+        ":sampler",
         ":setup",
         "//dynamics:kinematic_car",
         "//learning:car_model",

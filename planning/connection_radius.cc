@@ -7,7 +7,8 @@
 namespace kinoplan {
 
 ConnectionRadiusRule::ConnectionRadiusRule(const CollisionChecker& workspace, double fixed,
-                                           double eta, double cap, int free_area_draws)
+                                           double eta, double cap, int free_area_draws,
+                                           std::optional<double> free_area)
     : fixed_(fixed), eta_(eta) {
   KINOPLAN_CHECK(fixed >= 0 && std::isfinite(fixed) && eta > 0 && cap > 0) << fixed << " " << cap;
   const Eigen::Vector2d extent = workspace.workspace_max() - workspace.workspace_min();
@@ -15,8 +16,9 @@ ConnectionRadiusRule::ConnectionRadiusRule(const CollisionChecker& workspace, do
   KINOPLAN_CHECK(diagonal > 0 && std::isfinite(diagonal)) << diagonal;
   cap_ = std::min(cap, diagonal);
   if (fixed == 0.0) {
-    free_measure_ = FreeMeasureForRadius(EstimateFreeArea(workspace, free_area_draws),
-                                         extent.prod(), free_area_draws);
+    free_measure_ = FreeMeasureForRadius(
+        free_area ? *free_area : EstimateFreeArea(workspace, free_area_draws), extent.prod(),
+        free_area_draws);
   }
 }
 

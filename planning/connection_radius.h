@@ -32,6 +32,7 @@
 #define KINOPLAN_PLANNING_CONNECTION_RADIUS_H_
 
 #include <cmath>
+#include <optional>
 
 #include "base/check.h"
 #include "collision/collision_checker.h"
@@ -67,9 +68,11 @@ inline double FreeMeasureForRadius(double estimate, double workspace_measure, in
 class ConnectionRadiusRule {
  public:
   // fixed > 0: that radius; fixed == 0: the rule with `eta`; cap > 0 (may be
-  // +inf); free_area_draws >= 1 (only drawn when fixed == 0).
+  // +inf); free_area_draws >= 1 (only drawn when fixed == 0). `free_area`:
+  // EstimateFreeArea(workspace, free_area_draws) when the caller has it
+  // (PlanningProblem::FreeArea), so the draws are not repeated.
   ConnectionRadiusRule(const CollisionChecker& workspace, double fixed, double eta, double cap,
-                       int free_area_draws);
+                       int free_area_draws, std::optional<double> free_area = std::nullopt);
 
   // The radius for n samples (n < 2 is taken as 2); finite and > 0.
   double Radius(int n) const;

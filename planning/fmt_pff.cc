@@ -102,7 +102,8 @@ class PffBatches {
         deadline_(deadline),
         result_(result),
         rule_(*problem.collision, fmt_.radius, fmt_.radius_eta,
-              std::min(fmt_.max_radius, problem.max_radius), fmt_.free_area_draws),
+              std::min(fmt_.max_radius, problem.max_radius), fmt_.free_area_draws,
+              problem.FreeArea(fmt_.free_area_draws)),
         cap_and_diagonal_(std::min(std::min(fmt_.max_radius, problem.max_radius),
                                    (problem.collision->workspace_max() -
                                     problem.collision->workspace_min())

@@ -102,7 +102,8 @@ void FmtStar::DoSolve(const PlanningProblem& problem, const Termination& /*termi
   // r_n, then the search.
   result->radius = ConnectionRadiusRule(*problem.collision, options_.radius, options_.radius_eta,
                                         std::min(options_.max_radius, problem.max_radius),
-                                        options_.free_area_draws)
+                                        options_.free_area_draws,
+                                        problem.FreeArea(options_.free_area_draws))
                        .Radius(n);
   FmtSearch(options_, problem, samples, result->radius, deadline, result).Run();
 }

@@ -66,6 +66,7 @@
 
 #include "absl/status/status.h"
 #include "planning/planner.h"
+#include "planning/sampler.h"
 #include "planning/problem.h"
 
 namespace kinoplan {
@@ -92,7 +93,7 @@ struct FmtStarOptions {
   // Time step of the densified collision polyline (edge_checker.h); >= 0.
   double collision_resolution_s = 0.01;
   // Monte-Carlo draws for the free-area estimate of the default radius.
-  int free_area_draws = 20000;
+  int free_area_draws = kFreeAreaDraws;  // sampler.h
 
   static FmtStarOptions Pff() { return FmtStarOptions{}; }
   static FmtStarOptions Full() {

@@ -44,6 +44,7 @@
 
 #include "absl/status/status.h"
 #include "planning/planner.h"
+#include "planning/sampler.h"
 #include "planning/problem.h"
 
 namespace kinoplan {
@@ -68,7 +69,7 @@ struct KinoRrtStarOptions {
   // is dropped; >= 1.
   int max_parent_attempts = 4;
   // Monte-Carlo draws for the free-area estimate of the default radius.
-  int free_area_draws = 20000;
+  int free_area_draws = kFreeAreaDraws;  // sampler.h
 
   absl::Status Validate() const;
 };

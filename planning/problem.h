@@ -52,12 +52,26 @@ struct PlanningProblem {
   // (a learned steering is only valid over a bounded relative range); +inf
   // for none.
   double max_radius = std::numeric_limits<double>::infinity();
+  // The Monte-Carlo free area of the workspace (sampler.h's EstimateFreeArea
+  // on `collision`, its default seed) with free_area_draws draws, computed
+  // once per scenario by whoever set the problem up (setup.h does, for the
+  // planners' default 20,000 draws); the radius rules use it when their draw
+  // count matches, else draw their own (the same value: the estimate is
+  // deterministic). 0 draws: none given.
+  int free_area_draws = 0;
+  double free_area = 0.0;
 
   // OK when every part is set and consistent: dimensions, cost equal to the
   // steering's, start and goal inside the workspace, start collision-free and
   // within the state bounds, goal state (if any) at the goal position, valid
   // sample bounds. The messages name the field.
   absl::Status Validate() const;
+
+  // free_area when it was estimated with `draws` draws, else nullopt.
+  std::optional<double> FreeArea(int draws) const {
+    if (free_area_draws > 0 && free_area_draws == draws) return free_area;
+    return std::nullopt;
+  }
 
   // The lower / upper sample bound actually used for state component i.
   double SampleLower(int i) const;

@@ -70,7 +70,11 @@ class FullStateSampler {
 // Monte-Carlo estimate of the free area mu(X_free) of the workspace from
 // `draws` uniform points (deterministic: its own generator seeded with
 // `seed`). Used for the default connection radius.
-double EstimateFreeArea(const CollisionChecker& checker, int draws = 20000, uint64_t seed = 1);
+// The planners' default draw count (FmtStarOptions / KinoRrtStarOptions
+// free_area_draws; setup.h's PlanningProblem::free_area).
+inline constexpr int kFreeAreaDraws = 20000;
+double EstimateFreeArea(const CollisionChecker& checker, int draws = kFreeAreaDraws,
+                        uint64_t seed = 1);
 
 }  // namespace kinoplan
 

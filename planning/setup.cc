@@ -8,6 +8,7 @@
 #include "dynamics/double_integrator.h"
 #include "dynamics/kinematic_car.h"
 #include "learning/car_model.h"
+#include "planning/sampler.h"
 #include "planning/scenario_limits.h"
 #include "steering/double_integrator_steering.h"
 #include "steering/learned_pff_steering.h"
@@ -142,6 +143,9 @@ absl::StatusOr<std::unique_ptr<PlanningSetup>> MakePlanningSetup(const Scenario&
   p.goal_tolerance = scenario.goal_tolerance;
   if (scenario.goal_state) p.goal_state = StateVector(*scenario.goal_state);
   p.max_radius = parts->max_radius;
+  // Once per scenario: the free area the planners' default radius rule needs.
+  p.free_area_draws = kFreeAreaDraws;
+  p.free_area = EstimateFreeArea(*p.collision, p.free_area_draws);
   if (absl::Status s = p.Validate(); !s.ok()) {
     return absl::InvalidArgumentError(absl::StrCat(Where(scenario), ": ", s.message()));
   }

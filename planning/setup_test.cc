@@ -11,6 +11,9 @@
 #include "dynamics/kinematic_car.h"
 #include "gtest/gtest.h"
 #include "learning/car_model.h"
+#include "planning/fmt_star.h"
+#include "planning/planner_testing.h"
+#include "planning/sampler.h"
 
 namespace kinoplan {
 namespace {
@@ -50,6 +53,29 @@ TEST(PlanningSetupTest, TheProblemPointsIntoTheSetup) {
   EXPECT_TRUE(std::isinf(p.max_radius));
   EXPECT_EQ(s->system().name(), "double_integrator_2d");
   EXPECT_TRUE(p.Validate().ok());
+}
+
+// The free area is estimated once, with the planners' default draws on the
+// planner's checker: the value the radius rule would draw itself, so a plan
+// is the same with it as without (bit for bit).
+TEST(PlanningSetupTest, FreeAreaOnceTheRulesOwnValueThePlanUnchanged) {
+  std::unique_ptr<PlanningSetup> s = LoadPlanningSetup(kDiForest, {}).value();
+  const PlanningProblem& p = s->problem();
+  ASSERT_EQ(p.free_area_draws, kFreeAreaDraws);
+  EXPECT_EQ(p.free_area, EstimateFreeArea(*p.collision, kFreeAreaDraws));
+  EXPECT_GT(p.free_area, 0.0);
+  EXPECT_LT(p.free_area, 400.0);  // di_forest's 20 x 20 m minus its circles
+  EXPECT_EQ(p.FreeArea(kFreeAreaDraws), p.free_area);
+  EXPECT_FALSE(p.FreeArea(kFreeAreaDraws + 1).has_value());
+  PlanningProblem without = p;
+  without.free_area_draws = 0;
+  EXPECT_FALSE(without.FreeArea(kFreeAreaDraws).has_value());
+  FmtStarOptions o = FmtStarOptions::Pff();
+  o.num_samples = 300;
+  const PlannerResult a = FmtStar(o).Solve(p, {});
+  const PlannerResult b = FmtStar(o).Solve(without, {});
+  EXPECT_EQ(a.radius, b.radius);
+  ExpectSamePlan(a, b);
 }
 
 TEST(PlanningSetupTest, PlannerCheckerHasTheMarginTheExactOneNone) {
