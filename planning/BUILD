@@ -163,10 +163,17 @@ cc_library(
 )
 
 cc_library(
+    name = "compass_search",
+    hdrs = ["compass_search.h"],
+    deps = ["//third_party:eigen"],
+)
+
+cc_library(
     name = "exact_rewire",
     srcs = ["exact_rewire.cc"],
     hdrs = ["exact_rewire.h"],
     deps = [
+        ":compass_search",
         ":connect",
         ":planner",
         ":problem",
@@ -180,6 +187,7 @@ cc_library(
     srcs = ["velocity_descent.cc"],
     hdrs = ["velocity_descent.h"],
     deps = [
+        ":compass_search",
         ":connect",
         ":planner",
         ":problem",

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "base/check.h"
+#include "planning/compass_search.h"
 
 namespace kinoplan {
 namespace {
@@ -221,25 +222,13 @@ class Search {
     double best = through_c_[0];
     if (!std::isfinite(best)) return;
     const double start_cost = best;
-    double step = 0.5 * std::max(1.0, v.norm());
-    static const Eigen::Matrix<double, 2, 8> kDirs =
-        (Eigen::Matrix<double, 2, 8>() << 1, -1, 0, 0, M_SQRT1_2, -M_SQRT1_2, M_SQRT1_2,
-         -M_SQRT1_2, 0, 0, 1, -1, M_SQRT1_2, M_SQRT1_2, -M_SQRT1_2, -M_SQRT1_2)
-            .finished();
     vs.resize(2, 8);
-    for (int it = 0; it < 40 && step > 0.05; ++it) {
-      vs = (step * kDirs).colwise() + v;
-      ThroughCosts(from, p, vs, &through_c_);
-      Eigen::Index arg;
-      const double c = through_c_.minCoeff(&arg);
-      if (c < best) {
-        best = c;
-        v = vs.col(arg);
-        step *= 2.0;
-      } else {
-        step *= 0.25;
-      }
-    }
+    best = CompassSearch2D(0.5 * std::max(1.0, v.norm()), 0.05, 40, best, &v,
+                           [&](const CompassCandidates& cand, CompassCosts* c) {
+                             vs = cand;
+                             ThroughCosts(from, p, vs, &through_c_);
+                             *c = through_c_;
+                           });
     StateVector x = tree_.node(w).state;
     x.tail<2>() = v;
     if (!(best < start_cost * (1 - 1e-6))) return;

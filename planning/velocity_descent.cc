@@ -7,6 +7,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "base/check.h"
+#include "planning/compass_search.h"
 
 namespace kinoplan {
 
@@ -131,30 +132,10 @@ class Descent {
     Eigen::Vector2d v = v0;
     double best = Local(i, v);
     if (!std::isfinite(best)) return 0.0;
-    double step = o_.initial_step * std::max(1.0, v.norm());
-    static const Eigen::Matrix<double, 2, 8> kDirs =
-        (Eigen::Matrix<double, 2, 8>() << 1, -1, 0, 0, M_SQRT1_2, -M_SQRT1_2, M_SQRT1_2,
-         -M_SQRT1_2, 0, 0, 1, -1, M_SQRT1_2, M_SQRT1_2, -M_SQRT1_2, -M_SQRT1_2)
-            .finished();
-    for (int it = 0; it < o_.max_iterations && step > o_.min_step; ++it) {
-      double c_best = kInf;
-      Eigen::Vector2d v_best = v;
-      for (int d = 0; d < 8; ++d) {
-        const Eigen::Vector2d w = v + step * kDirs.col(d);
-        const double c = Local(i, w);
-        if (c < c_best) {
-          c_best = c;
-          v_best = w;
-        }
-      }
-      if (c_best < best) {
-        best = c_best;
-        v = v_best;
-        step *= 2.0;
-      } else {
-        step *= 0.25;
-      }
-    }
+    CompassSearch2D(o_.initial_step * std::max(1.0, v.norm()), o_.min_step, o_.max_iterations,
+                    best, &v, [&](const CompassCandidates& w, CompassCosts* c) {
+                      for (int d = 0; d < 8; ++d) (*c)[d] = Local(i, w.col(d));
+                    });
     if (v == v0) return 0.0;
     const double current = edge_cost_[i - 1] + edge_cost_[i];
     StateVector s = x_[i];
